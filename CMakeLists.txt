@@ -1,0 +1,28 @@
+# SPDX-License-Identifier: MIT
+# cspace: 2-D collision geometry, configuration spaces and path planning.
+cmake_minimum_required(VERSION 3.20)
+project(cspace VERSION 0.1.0 DESCRIPTION "2-D collision geometry, C-spaces and path planning"
+        LANGUAGES CXX)
+
+if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
+  set(CSPACE_TOP_LEVEL ON)
+else()
+  set(CSPACE_TOP_LEVEL OFF)
+endif()
+
+option(CSPACE_BUILD_TESTS "Build the cspace test suite" ${CSPACE_TOP_LEVEL})
+option(CSPACE_BUILD_APPS "Build the cspace command-line apps" ${CSPACE_TOP_LEVEL})
+option(CSPACE_BUILD_BENCHMARKS "Build the Google Benchmark programs" ${CSPACE_TOP_LEVEL})
+
+list(APPEND CMAKE_MODULE_PATH "${PROJECT_SOURCE_DIR}/cmake")
+include(CspaceWarnings)
+include(GNUInstallDirs)
+
+add_subdirectory(lib)
+if(CSPACE_BUILD_APPS)
+  add_subdirectory(apps)
+endif()
+if(CSPACE_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,47 @@
+// SPDX-License-Identifier: MIT
+// Shared by the apps: argument parsing and the exit-code contract (0 ok, 1 bad input,
+// 2 bad usage), so every app answers the same way.
+#pragma once
+
+#include <cspace/error.hpp>
+
+#include <CLI/CLI.hpp>
+
+#include <exception>
+#include <functional>
+#include <iostream>
+
+namespace cspace::apps {
+
+/// Exit status for bad input (a cspace::Error).
+inline constexpr int kExitBadInput = 1;
+/// Exit status for bad usage (unknown option, missing argument).
+inline constexpr int kExitBadUsage = 2;
+
+/// Parses the command line, then runs `body`. `--help` prints help and returns 0; a usage
+/// error prints CLI11's message and returns 2; a cspace::Error prints `what()` on stderr and
+/// returns 1. Output files are written by `body` only after all work succeeded.
+inline int run(CLI::App& app, int argc, char** argv, const std::function<int()>& body) {
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);
+    std::cerr << "Run with --help for usage.\n";
+    return kExitBadUsage;
+  }
+  try {
+    return body();
+  } catch (const cspace::Error& e) {
+    std::cerr << e.what() << '\n';
+    return kExitBadInput;
+  } catch (const std::bad_alloc&) {
+    std::cerr << "error: out of memory\n";
+    return kExitBadInput;
+  }
+}
+
+}  // namespace cspace::apps

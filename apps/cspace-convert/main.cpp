@@ -1,0 +1,44 @@
+// SPDX-License-Identifier: MIT
+// cspace-convert: converts scenes between .scene, .wkt and .poly and draws them as SVG.
+#include <cspace/cspace.hpp>
+
+#include "../common/cli.hpp"
+
+#include <iostream>
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "Convert a scene between the .scene, .wkt and .poly formats, and draw it as SVG.\n"
+      "The converted text goes to -o FILE, or to standard output when no -o and no --svg is given\n"
+      "(or when --to is given without -o). Nothing is written when the input has an error."};
+  std::string input, from, to, output, svg;
+  const auto formats = CLI::IsMember({"scene", "wkt", "poly"});
+  app.add_option("IN", input, "input file (.scene, .wkt or .poly)")->required();
+  app.add_option("--from", from, "input format (default: from the extension)")->check(formats);
+  app.add_option("--to", to, "output format (default: from -o's extension, else scene)")
+      ->check(formats);
+  app.add_option("-o,--output", output, "write the converted scene to this file");
+  app.add_option("--svg", svg, "draw the scene to this SVG file");
+
+  return cspace::apps::run(app, argc, argv, [&] {
+    auto in_format = from.empty() ? std::nullopt : cspace::format_from_name(from);
+    const cspace::Scene scene = cspace::read_scene_file(input, in_format);
+
+    std::optional<cspace::SceneFormat> out_format = cspace::format_from_name(to);
+    if (!out_format && !output.empty()) out_format = cspace::format_from_path(output);
+    if (!out_format) out_format = cspace::SceneFormat::scene;
+    const bool text_wanted = !output.empty() || !to.empty() || svg.empty();
+
+    // Everything is produced before anything is written.
+    const std::string text = text_wanted ? cspace::format(scene, *out_format) : std::string();
+    const std::string picture = svg.empty() ? std::string() : cspace::draw_scene(scene).str();
+
+    if (!output.empty()) {
+      cspace::write_file_atomically(output, text);
+    } else if (text_wanted) {
+      std::cout << text;
+    }
+    if (!svg.empty()) cspace::write_file_atomically(svg, picture);
+    return 0;
+  });
+}

@@ -1,0 +1,73 @@
+# SPDX-License-Identifier: MIT
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(CGAL REQUIRED)
+find_package(Boost 1.74 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(GMPXX REQUIRED IMPORTED_TARGET gmpxx)
+
+add_library(cspace SHARED
+  src/core/error.cpp
+  src/core/exact.cpp
+  src/core/scene.cpp
+  src/core/text.cpp
+  src/geometry/cgal_convert.cpp
+  src/geometry/polygon.cpp
+  src/geometry/validate.cpp
+  src/io/file.cpp
+  src/io/lexer.cpp
+  src/io/reader_common.cpp
+  src/io/scene_reader.cpp
+  src/io/scene_writer.cpp
+  src/io/wkt.cpp
+  src/io/poly.cpp
+  src/io/formats.cpp
+  src/svg/svg.cpp
+  src/svg/draw_scene.cpp
+)
+add_library(cspace::cspace ALIAS cspace)
+
+include(GenerateExportHeader)
+generate_export_header(cspace
+  BASE_NAME CSPACE
+  EXPORT_FILE_NAME "${PROJECT_BINARY_DIR}/include/cspace/export.hpp")
+
+set_target_properties(cspace PROPERTIES
+  VERSION ${PROJECT_VERSION}
+  SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR}
+  CXX_VISIBILITY_PRESET hidden
+  VISIBILITY_INLINES_HIDDEN ON
+  EXPORT_NAME cspace)
+target_compile_features(cspace PUBLIC cxx_std_17)
+target_include_directories(cspace
+  PUBLIC
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+    $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
+  PRIVATE
+    ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(cspace
+  PUBLIC Eigen3::Eigen
+  PRIVATE CGAL::CGAL Boost::headers PkgConfig::GMPXX)
+target_compile_definitions(cspace PRIVATE CSPACE_VERSION_STRING="${PROJECT_VERSION}")
+cspace_set_warnings(cspace)
+
+install(TARGETS cspace EXPORT cspaceTargets
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY include/cspace DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(FILES "${PROJECT_BINARY_DIR}/include/cspace/export.hpp"
+        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/cspace)
+
+include(CMakePackageConfigHelpers)
+set(CSPACE_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/cspace)
+configure_package_config_file("${PROJECT_SOURCE_DIR}/cmake/cspaceConfig.cmake.in"
+  "${PROJECT_BINARY_DIR}/cspaceConfig.cmake"
+  INSTALL_DESTINATION ${CSPACE_CMAKE_DIR})
+write_basic_package_version_file("${PROJECT_BINARY_DIR}/cspaceConfigVersion.cmake"
+  VERSION ${PROJECT_VERSION} COMPATIBILITY SameMinorVersion)
+install(EXPORT cspaceTargets NAMESPACE cspace:: DESTINATION ${CSPACE_CMAKE_DIR})
+install(FILES "${PROJECT_BINARY_DIR}/cspaceConfig.cmake"
+              "${PROJECT_BINARY_DIR}/cspaceConfigVersion.cmake"
+        DESTINATION ${CSPACE_CMAKE_DIR})
+export(EXPORT cspaceTargets NAMESPACE cspace:: FILE "${PROJECT_BINARY_DIR}/cspaceTargets.cmake")

@@ -1,0 +1,11 @@
+// SPDX-License-Identifier: MIT
+// Umbrella header: everything in cspace::cspace.
+#pragma once
+
+#include <cspace/error.hpp>
+#include <cspace/exact.hpp>
+#include <cspace/polygon.hpp>
+#include <cspace/scene.hpp>
+#include <cspace/scene_io.hpp>
+#include <cspace/svg.hpp>
+#include <cspace/version.hpp>

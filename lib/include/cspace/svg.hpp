@@ -1,0 +1,95 @@
+// SPDX-License-Identifier: MIT
+// SVG drawings of scenes, C-obstacles, graphs and paths in world coordinates (y up).
+#pragma once
+
+#include <cspace/export.hpp>
+#include <cspace/polygon.hpp>
+#include <cspace/scene.hpp>
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace cspace {
+
+/// Drawing layers, painted in this order; each becomes one `<g id="…">` in the SVG.
+enum class SvgLayer {
+  bounds,       ///< workspace limits and enclosures
+  cobstacles,   ///< C-space obstacles
+  obstacles,    ///< workspace obstacles
+  overlaps,     ///< shaded overlap regions
+  graph_edges,  ///< graph edges (e.g. visibility graph)
+  paths,        ///< paths and traces
+  robots,       ///< robot footprints at poses
+  markers,      ///< start, goal and other point markers
+  labels,       ///< text labels
+};
+
+/// Appearance of one drawn item. Colours are any SVG colour text; widths are in pixels of the
+/// final picture, independent of the world scale.
+struct SvgStyle {
+  std::string fill = "none";      ///< fill colour
+  std::string stroke = "black";   ///< stroke colour
+  double stroke_width = 1.0;      ///< pixels
+  double opacity = 1.0;           ///< fill opacity, 0..1
+  std::string dash;               ///< SVG dash array (pixels), empty for solid
+};
+
+/// An SVG picture of a region of the world. World y points up; the picture flips it for
+/// display, keeps the aspect ratio, and draws a scale bar. Text is XML-escaped.
+class CSPACE_EXPORT SvgCanvas {
+ public:
+  /// A canvas showing `view` (world units) with a margin, `width_px` pixels wide.
+  /// InvalidArgument when `view` is empty or not finite.
+  explicit SvgCanvas(const Box2& view, double width_px = 800.0);
+
+  /// A closed polygon (with holes, drawn with the even-odd rule).
+  void polygon(SvgLayer layer, const std::vector<Point2>& outer,
+               const std::vector<std::vector<Point2>>& holes, const SvgStyle& style,
+               std::string_view title = {});
+  /// An open polyline.
+  void polyline(SvgLayer layer, const std::vector<Point2>& points, const SvgStyle& style);
+  /// A straight segment.
+  void segment(SvgLayer layer, const Point2& a, const Point2& b, const SvgStyle& style);
+  /// A round marker of `radius_px` pixels.
+  void marker(SvgLayer layer, const Point2& at, double radius_px, const SvgStyle& style,
+              std::string_view title = {});
+  /// Text anchored at a world point, offset a little up and right.
+  void label(const Point2& at, std::string_view text, double size_px = 12.0);
+  /// A robot outline (body frame) placed at `pose`; a point robot (no vertices) draws a dot.
+  void robot(const Polygon& body, const Pose2& pose, const SvgStyle& style);
+
+  /// The complete SVG document.
+  std::string str() const;
+
+ private:
+  Point2 to_px(const Point2& p) const;
+  std::string points_attr(const std::vector<Point2>& points) const;
+  void add(SvgLayer layer, std::string element);
+
+  Box2 view_;
+  double scale_;  // pixels per world unit
+  double width_px_;
+  double height_px_;
+  double margin_px_;
+  std::vector<std::vector<std::string>> layers_;
+};
+
+/// Default styles used by draw_scene() and the apps.
+struct SvgPalette {
+  SvgStyle bounds{"none", "#333333", 1.5, 1.0, ""};         ///< workspace limits
+  SvgStyle obstacle{"#7f8c8d", "#2c3e50", 1.0, 0.85, ""};   ///< obstacles
+  SvgStyle cobstacle{"#f5b041", "#b9770e", 1.0, 0.35, ""};  ///< C-obstacles
+  SvgStyle overlap{"#c0392b", "#922b21", 1.0, 0.55, ""};    ///< overlap regions
+  SvgStyle edge{"none", "#5dade2", 0.6, 1.0, ""};           ///< graph edges
+  SvgStyle path{"none", "#27ae60", 2.5, 1.0, ""};           ///< paths
+  SvgStyle robot{"#8e44ad", "#5b2c6f", 1.0, 0.3, ""};       ///< robot footprints
+  SvgStyle start{"#27ae60", "white", 1.5, 1.0, ""};         ///< start marker
+  SvgStyle goal{"#c0392b", "white", 1.5, 1.0, ""};          ///< goal marker
+};
+
+/// A canvas for `scene` with its bounds, enclosures, obstacles (labelled with their names),
+/// the robot at start and goal, and the start and goal markers. Apps add their own layers.
+CSPACE_EXPORT SvgCanvas draw_scene(const Scene& scene, const SvgPalette& palette = {});
+
+}  // namespace cspace

@@ -1,0 +1,105 @@
+// SPDX-License-Identifier: MIT
+// Scene value functions and whole-scene validation.
+#include <cspace/error.hpp>
+#include <cspace/scene.hpp>
+
+#include "detail/scene_checks.hpp"
+#include "detail/text.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <unordered_set>
+
+namespace cspace {
+
+Pose2 Placement::to_pose() const {
+  constexpr double kPi = 3.14159265358979323846;
+  return {position.approx(), theta_degrees.to_double() * kPi / 180.0};
+}
+
+const Obstacle* Scene::find_obstacle(std::string_view name) const {
+  auto it = std::find_if(obstacles.begin(), obstacles.end(),
+                         [&](const Obstacle& o) { return o.name == name; });
+  return it == obstacles.end() ? nullptr : &*it;
+}
+
+namespace {
+
+void check_name(const std::string& name, const char* what) {
+  const bool bad = name.empty() || std::any_of(name.begin(), name.end(), [](char c) {
+    return c == '#' || static_cast<unsigned char>(c) <= ' ';
+  });
+  if (bad) {
+    throw InvalidArgument(std::string(what) + " name " + detail::quoted(name) +
+                          " must be non-empty without whitespace or '#'");
+  }
+}
+
+}  // namespace
+
+std::optional<std::string> detail::placement_error(const Scene& scene, const Placement& p,
+                                                   const char* what) {
+  std::size_t index = 0;
+  const std::string where =
+      std::string(what) + " (" + p.position.x.to_string() + ", " + p.position.y.to_string() + ")";
+  switch (check_placement(scene, p.position, &index)) {
+    case PlacementProblem::none:
+      return std::nullopt;
+    case PlacementProblem::outside_bounds:
+      return where + " is outside the bounds";
+    case PlacementProblem::outside_enclosures:
+      return where + " is outside every enclosure";
+    case PlacementProblem::inside_obstacle:
+      return where + " is inside obstacle " + detail::quoted(scene.obstacles[index].name);
+  }
+  return std::nullopt;
+}
+
+void validate(const Scene& scene) {
+  if (scene.bounds) {
+    const ExactBox2& b = *scene.bounds;
+    if (b.min.x >= b.max.x || b.min.y >= b.max.y) {
+      throw InvalidArgument("bounds need xmin < xmax and ymin < ymax");
+    }
+  }
+  for (const Polygon& e : scene.enclosures) validate(PolygonWithHoles{e, {}}, "enclosure");
+  std::unordered_set<std::string> names;
+  for (const Obstacle& o : scene.obstacles) {
+    check_name(o.name, "obstacle");
+    if (!names.insert(o.name).second) {
+      throw InvalidArgument("duplicate obstacle name '" + o.name + "'");
+    }
+    validate(o.shape, o.name);
+  }
+  if (scene.robot) {
+    check_name(scene.robot->name, "robot");
+    if (!scene.robot->is_point()) validate(PolygonWithHoles{scene.robot->shape, {}}, scene.robot->name);
+  }
+  for (const auto& [placement, what] : {std::pair{&scene.start, "start"}, std::pair{&scene.goal, "goal"}}) {
+    if (!*placement) continue;
+    if (auto message = detail::placement_error(scene, **placement, what)) throw InvalidArgument(*message);
+  }
+}
+
+Box2 extent(const Scene& scene) {
+  if (scene.bounds) return {scene.bounds->min.approx(), scene.bounds->max.approx()};
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  Box2 box{{kInf, kInf}, {-kInf, -kInf}};
+  auto grow = [&](const ExactPoint2& p) {
+    box.min = box.min.cwiseMin(p.approx());
+    box.max = box.max.cwiseMax(p.approx());
+  };
+  for (const Polygon& e : scene.enclosures) std::for_each(e.vertices.begin(), e.vertices.end(), grow);
+  for (const Obstacle& o : scene.obstacles) {
+    std::for_each(o.shape.outer.vertices.begin(), o.shape.outer.vertices.end(), grow);
+  }
+  if (scene.start) grow(scene.start->position);
+  if (scene.goal) grow(scene.goal->position);
+  if (!(box.min.x() <= box.max.x())) return {{0.0, 0.0}, {1.0, 1.0}};
+  // A degenerate extent (a single point) still needs an area to draw.
+  const Point2 pad = ((box.max - box.min).array() <= 0.0).select(Point2(0.5, 0.5), Point2(0, 0));
+  return {box.min - pad, box.max + pad};
+}
+
+}  // namespace cspace

@@ -1,0 +1,35 @@
+// SPDX-License-Identifier: MIT
+// Private: the exact CGAL kernel and conversions from cspace's exact layer. Only .cpp files
+// that do exact geometry include this (CGAL headers are slow to compile).
+#pragma once
+
+#include <cspace/exact.hpp>
+#include <cspace/polygon.hpp>
+
+#include <CGAL/Exact_predicates_exact_constructions_kernel.h>
+#include <CGAL/Polygon_2.h>
+#include <CGAL/Polygon_with_holes_2.h>
+
+#include <vector>
+
+namespace cspace::detail {
+
+using Kernel = CGAL::Exact_predicates_exact_constructions_kernel;
+using FT = Kernel::FT;
+using CPoint = Kernel::Point_2;
+using CSegment = Kernel::Segment_2;
+using CPolygon = CGAL::Polygon_2<Kernel>;
+using CPolygonWithHoles = CGAL::Polygon_with_holes_2<Kernel>;
+
+/// The exact rational value of a decimal, without rounding.
+FT to_ft(const Decimal& d);
+/// The exact point.
+inline CPoint to_cgal(const ExactPoint2& p) { return {to_ft(p.x), to_ft(p.y)}; }
+/// The exact polygon, vertices in the same order.
+CPolygon to_cgal(const Polygon& polygon);
+/// The exact polygon with holes, rings in the same order and orientation.
+CPolygonWithHoles to_cgal(const PolygonWithHoles& polygon);
+/// Nearest double point of an exact point.
+inline Point2 to_point2(const CPoint& p) { return {CGAL::to_double(p.x()), CGAL::to_double(p.y())}; }
+
+}  // namespace cspace::detail

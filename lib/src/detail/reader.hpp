@@ -1,0 +1,38 @@
+// SPDX-License-Identifier: MIT
+// Private: helpers shared by the scene, WKT and poly readers.
+#pragma once
+
+#include <cspace/error.hpp>
+#include <cspace/polygon.hpp>
+#include <cspace/scene.hpp>
+
+#include "detail/lexer.hpp"
+
+#include <string>
+#include <vector>
+
+namespace cspace::detail {
+
+/// Throws ParseError at `token`.
+[[noreturn]] void fail_at(const std::string& path, std::size_t line, const Token& token,
+                          const std::string& message);
+/// The number in `token`; ParseError at the token when it is not a finite decimal.
+Decimal parse_number(const std::string& path, std::size_t line, const Token& token);
+/// Throws ParseError at 1:1 "file is empty" when `text` holds nothing but whitespace.
+void reject_blank(std::string_view text, const std::string& path);
+
+/// The vertices of `tokens` (x y pairs); a closing vertex equal to the first is dropped.
+/// ParseError on an odd count or a bad number.
+Polygon parse_vertices(const std::string& path, const TokenLine& line, std::size_t first,
+                       const std::string& what);
+/// Throws ParseError for the first defect of `shape`, at the token of the offending vertex
+/// (`vertex_tokens[ring][vertex]` when known, else `fallback`).
+void check_shape(const std::string& path, std::size_t line, const PolygonWithHoles& shape,
+                 const std::string& name, const std::vector<std::vector<Token>>& vertex_tokens,
+                 const Token& fallback);
+
+/// Throws ParseError at `token` when the placement is not in the scene's free region.
+void check_placement_at(const std::string& path, std::size_t line, const Token& token,
+                        const Scene& scene, const Placement& placement, const char* what);
+
+}  // namespace cspace::detail

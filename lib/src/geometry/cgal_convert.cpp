@@ -1,0 +1,37 @@
+// SPDX-License-Identifier: MIT
+// Decimal -> CGAL exact numbers.
+#include "detail/cgal.hpp"
+
+#include <string>
+
+namespace cspace::detail {
+
+FT to_ft(const Decimal& d) {
+  if (d.sign() == 0) return FT(0);
+  // ±digits · 10^e as the rational "±digits000/1" or "±digits/1000"; the kernel's exact number
+  // type parses it without rounding.
+  std::string text = d.sign() < 0 ? "-" : "";
+  text += d.digits();
+  if (d.exponent() >= 0) {
+    text.append(static_cast<std::size_t>(d.exponent()), '0');
+  } else {
+    text += "/1";
+    text.append(static_cast<std::size_t>(-d.exponent()), '0');
+  }
+  using Exact = FT::ET;
+  return FT(Exact(text));
+}
+
+CPolygon to_cgal(const Polygon& polygon) {
+  CPolygon result;
+  for (const ExactPoint2& v : polygon.vertices) result.push_back(to_cgal(v));
+  return result;
+}
+
+CPolygonWithHoles to_cgal(const PolygonWithHoles& polygon) {
+  CPolygonWithHoles result(to_cgal(polygon.outer));
+  for (const Polygon& hole : polygon.holes) result.add_hole(to_cgal(hole));
+  return result;
+}
+
+}  // namespace cspace::detail

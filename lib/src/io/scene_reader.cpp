@@ -1,0 +1,214 @@
+// SPDX-License-Identifier: MIT
+// The `.scene` reader: one statement a line, every problem reported at its token.
+#include <cspace/scene_io.hpp>
+
+#include "detail/reader.hpp"
+#include "detail/text.hpp"
+
+#include <unordered_map>
+
+namespace cspace {
+namespace {
+
+using detail::fail_at;
+using detail::Token;
+using detail::TokenLine;
+
+constexpr const char* kStatements =
+    "bounds, obstacle, rect, hole, enclosure, robot, start or goal";
+
+class SceneParser {
+ public:
+  explicit SceneParser(const std::string& path) : path_(path) {}
+
+  void statement(const TokenLine& line) {
+    line_ = &line;
+    const std::string_view keyword = line.tokens[0].text;
+    if (keyword == "bounds") return bounds();
+    if (keyword == "obstacle") return obstacle();
+    if (keyword == "rect") return rect();
+    if (keyword == "hole") return hole();
+    if (keyword == "enclosure") return enclosure();
+    if (keyword == "robot") return robot();
+    if (keyword == "start") return placement(scene_.start, start_);
+    if (keyword == "goal") return placement(scene_.goal, goal_);
+    fail(line.tokens[0], "unknown statement " + detail::quoted(keyword) + "; expected " + kStatements);
+  }
+
+  Scene finish(std::size_t last_line) {
+    if (statements_ == 0) throw ParseError(path_, last_line, 1, "file has no statements");
+    // Placements are checked once every obstacle is known, wherever the statements stand.
+    if (scene_.start) {
+      detail::check_placement_at(path_, start_.line, start_.token, scene_, *scene_.start, "start");
+    }
+    if (scene_.goal) {
+      detail::check_placement_at(path_, goal_.line, goal_.token, scene_, *scene_.goal, "goal");
+    }
+    return std::move(scene_);
+  }
+
+ private:
+  struct Seen {
+    std::size_t line = 0;  // 0: not seen yet
+    Token token;
+  };
+
+  [[noreturn]] void fail(const Token& token, const std::string& message) const {
+    fail_at(path_, line_->number, token, message);
+  }
+  const Token& keyword() const { return line_->tokens[0]; }
+  std::size_t arguments() const { return line_->tokens.size() - 1; }
+  Decimal number(std::size_t i) const {
+    return detail::parse_number(path_, line_->number, line_->tokens[i]);
+  }
+
+  void expect_arguments(std::size_t expected, const char* usage) const {
+    if (arguments() != expected) {
+      fail(keyword(), "'" + std::string(keyword().text) + "' takes " + std::to_string(expected) +
+                          " arguments (" + usage + "), got " + std::to_string(arguments()));
+    }
+  }
+
+  void once(Seen& seen) {
+    if (seen.line != 0) {
+      fail(keyword(), "second " + detail::quoted(keyword().text) + " statement; the first is on line " +
+                          std::to_string(seen.line));
+    }
+    seen = {line_->number, keyword()};
+    ++statements_;
+  }
+
+  std::string name_at(std::size_t i, const char* usage) const {
+    if (line_->tokens.size() <= i) {
+      fail(keyword(), "'" + std::string(keyword().text) + "' needs a name (" + usage + ")");
+    }
+    return std::string(line_->tokens[i].text);
+  }
+
+  std::vector<Token> vertex_tokens(std::size_t first) const {
+    std::vector<Token> tokens;
+    for (std::size_t i = first; i + 1 < line_->tokens.size(); i += 2) {
+      tokens.push_back(line_->tokens[i]);
+    }
+    return tokens;
+  }
+
+  void bounds() {
+    expect_arguments(4, "xmin ymin xmax ymax");
+    once(bounds_);
+    ExactBox2 b{{number(1), number(2)}, {number(3), number(4)}};
+    if (b.min.x >= b.max.x) {
+      fail(line_->tokens[3], "bounds: xmin " + b.min.x.to_string() + " is not less than xmax " +
+                                 b.max.x.to_string());
+    }
+    if (b.min.y >= b.max.y) {
+      fail(line_->tokens[4], "bounds: ymin " + b.min.y.to_string() + " is not less than ymax " +
+                                 b.max.y.to_string());
+    }
+    scene_.bounds = b;
+  }
+
+  void add_obstacle(std::string name, PolygonWithHoles shape) {
+    const Token& name_token = line_->tokens[1];
+    auto [it, inserted] = obstacles_.emplace(name, Named{scene_.obstacles.size(), line_->number});
+    if (!inserted) {
+      fail(name_token, "duplicate obstacle name " + detail::quoted(name) + "; the first is on line " +
+                           std::to_string(it->second.line));
+    }
+    scene_.obstacles.push_back({std::move(name), std::move(shape)});
+    ++statements_;
+  }
+
+  void obstacle() {
+    std::string name = name_at(1, "obstacle NAME x1 y1 x2 y2 ...");
+    PolygonWithHoles shape{detail::parse_vertices(path_, *line_, 2, "'obstacle'"), {}};
+    detail::check_shape(path_, line_->number, shape, name, {vertex_tokens(2)}, line_->tokens[1]);
+    add_obstacle(std::move(name), std::move(shape));
+  }
+
+  void rect() {
+    expect_arguments(5, "NAME x y w h");
+    std::string name(line_->tokens[1].text);
+    const Decimal w = number(4);
+    const Decimal h = number(5);
+    if (w.sign() <= 0) {
+      fail(line_->tokens[4], "rectangle " + detail::quoted(name) + ": width must be positive, got " +
+                                 w.to_string());
+    }
+    if (h.sign() <= 0) {
+      fail(line_->tokens[5], "rectangle " + detail::quoted(name) + ": height must be positive, got " +
+                                 h.to_string());
+    }
+    add_obstacle(std::move(name), PolygonWithHoles{make_rectangle(number(2), number(3), w, h), {}});
+  }
+
+  void hole() {
+    const std::string name = name_at(1, "hole OBSTACLE x1 y1 x2 y2 ...");
+    auto it = obstacles_.find(name);
+    if (it == obstacles_.end()) {
+      fail(line_->tokens[1], "hole for unknown obstacle " + detail::quoted(name) +
+                                 " (a hole follows the obstacle it belongs to)");
+    }
+    PolygonWithHoles shape = scene_.obstacles[it->second.index].shape;
+    shape.holes.push_back(detail::parse_vertices(path_, *line_, 2, "'hole'"));
+    std::vector<std::vector<Token>> tokens(shape.holes.size() + 1);
+    tokens.back() = vertex_tokens(2);
+    detail::check_shape(path_, line_->number, shape, name, tokens, line_->tokens[1]);
+    scene_.obstacles[it->second.index].shape = std::move(shape);
+    ++statements_;
+  }
+
+  void enclosure() {
+    PolygonWithHoles shape{detail::parse_vertices(path_, *line_, 1, "'enclosure'"), {}};
+    const std::string name = "enclosure " + std::to_string(scene_.enclosures.size() + 1);
+    detail::check_shape(path_, line_->number, shape, name, {vertex_tokens(1)}, keyword());
+    scene_.enclosures.push_back(std::move(shape.outer));
+    ++statements_;
+  }
+
+  void robot() {
+    std::string name = name_at(1, "robot NAME [x1 y1 x2 y2 ...]");
+    once(robot_);
+    Robot r{std::move(name), detail::parse_vertices(path_, *line_, 2, "'robot'")};
+    if (!r.is_point()) {
+      detail::check_shape(path_, line_->number, PolygonWithHoles{r.shape, {}}, r.name,
+                          {vertex_tokens(2)}, line_->tokens[1]);
+    }
+    scene_.robot = std::move(r);
+  }
+
+  void placement(std::optional<Placement>& target, Seen& seen) {
+    const std::string usage = std::string(keyword().text) + " x y [theta_degrees]";
+    if (arguments() != 2 && arguments() != 3) {
+      fail(keyword(), "'" + std::string(keyword().text) + "' takes 2 or 3 arguments (" + usage +
+                          "), got " + std::to_string(arguments()));
+    }
+    once(seen);
+    seen.token = line_->tokens[1];
+    target = Placement{{number(1), number(2)}, arguments() == 3 ? number(3) : Decimal()};
+  }
+
+  const std::string& path_;
+  const TokenLine* line_ = nullptr;
+  Scene scene_;
+  std::size_t statements_ = 0;
+  Seen bounds_, robot_, start_, goal_;
+  struct Named {
+    std::size_t index;  // into scene_.obstacles
+    std::size_t line;   // where it was defined
+  };
+  std::unordered_map<std::string, Named> obstacles_;
+};
+
+}  // namespace
+
+Scene parse_scene(std::string_view text, const std::string& path) {
+  detail::reject_blank(text, path);
+  SceneParser parser(path);
+  detail::LineLexer lexer(text);
+  TokenLine line;
+  while (lexer.next(line)) parser.statement(line);
+  return parser.finish(lexer.last_line());
+}
+
+}  // namespace cspace

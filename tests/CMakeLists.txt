@@ -1,0 +1,29 @@
+# SPDX-License-Identifier: MIT
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+find_program(CSPACE_XMLLINT xmllint REQUIRED)
+
+add_executable(cspace_tests
+  core/test_exact.cpp
+  core/test_polygon.cpp
+  core/test_scene.cpp
+  io/test_scene_reader.cpp
+  io/test_errors.cpp
+  io/test_wkt.cpp
+  io/test_poly.cpp
+  io/test_round_trip.cpp
+  svg/test_svg.cpp
+)
+target_link_libraries(cspace_tests PRIVATE cspace::cspace GTest::gtest_main)
+target_compile_definitions(cspace_tests PRIVATE
+  CSPACE_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
+  CSPACE_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  CSPACE_XMLLINT="${CSPACE_XMLLINT}")
+cspace_set_warnings(cspace_tests)
+gtest_discover_tests(cspace_tests DISCOVERY_TIMEOUT 60)
+
+if(CSPACE_BUILD_APPS)
+  add_subdirectory(apps)
+endif()
+add_subdirectory(package)
