@@ -3,6 +3,7 @@
 // any-angle benchmarks. Formats are described in docs/file-formats.md.
 #pragma once
 
+#include <cspace/error.hpp>
 #include <cspace/export.hpp>
 #include <cspace/scene.hpp>
 

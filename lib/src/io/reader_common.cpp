@@ -47,8 +47,12 @@ void check_shape(const std::string& path, std::size_t line, const PolygonWithHol
                  const Token& fallback) {
   const auto defect = find_defect(shape);
   if (!defect) return;
+  // Point at the offending vertex; defects of the whole polygon point at its name.
+  const bool whole = defect->kind == PolygonDefect::Kind::too_few_vertices ||
+                     defect->kind == PolygonDefect::Kind::zero_area;
   const Token* at = &fallback;
-  if (defect->ring < vertex_tokens.size() && defect->vertex < vertex_tokens[defect->ring].size()) {
+  if (!whole && defect->ring < vertex_tokens.size() &&
+      defect->vertex < vertex_tokens[defect->ring].size()) {
     at = &vertex_tokens[defect->ring][defect->vertex];
   }
   fail_at(path, line, *at, "polygon " + quoted(name) + " " + defect->message);

@@ -143,7 +143,12 @@ class WktParser {
   void read_geometry(const Geometry& g) {
     std::vector<PolygonWithHoles> shapes;
     try {
-      const std::string wkt(g.text);
+      // Boost's tokenizer separates on spaces only: turn other whitespace into spaces, which
+      // keeps offsets for error positions.
+      std::string wkt(g.text);
+      for (char& c : wkt) {
+        if (is_space(c)) c = ' ';
+      }
       if (g.keyword == "POLYGON") {
         WktPolygon polygon;
         bg::read_wkt(wkt, polygon);

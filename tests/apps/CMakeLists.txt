@@ -1,0 +1,39 @@
+# SPDX-License-Identifier: MIT
+# The apps' contract, checked on the built binaries: --help, exit codes 0/1/2, messages on
+# stderr only, and no output file left behind on error.
+set(CHECK ${CMAKE_CURRENT_SOURCE_DIR}/check-app.sh)
+set(DATA ${PROJECT_SOURCE_DIR}/data)
+set(BAD ${PROJECT_SOURCE_DIR}/tests/data/bad)
+set(WORK ${CMAKE_CURRENT_BINARY_DIR}/work)
+
+# cspace_app_test(NAME CHECK_ARGS... -- COMMAND ARGS...)
+function(cspace_app_test name)
+  add_test(NAME app.${name} COMMAND ${CHECK} --cd ${WORK}/${name} ${ARGN})
+endfunction()
+
+set(CONVERT $<TARGET_FILE:cspace-convert>)
+cspace_app_test(convert.help --exit 0 --stdout "Usage" --stdout "--svg" -- ${CONVERT} --help)
+cspace_app_test(convert.no_input --exit 2 --stderr "IN is required" -- ${CONVERT})
+cspace_app_test(convert.unknown_option --exit 2 --empty-stdout -- ${CONVERT} ${DATA}/env1.scene --frobnicate)
+cspace_app_test(convert.bad_format_name --exit 2 --empty-stdout -- ${CONVERT} ${DATA}/env1.scene --to dxf)
+cspace_app_test(convert.missing_file --exit 1 --empty-stdout --absent out.scene --absent out.svg
+  --stderr "nope.scene:1:1: error: cannot open file: No such file or directory"
+  -- ${CONVERT} nope.scene -o out.scene --svg out.svg)
+cspace_app_test(convert.bad_input_writes_nothing --exit 1 --empty-stdout
+  --absent out.poly --absent out.svg
+  --stderr "self-intersecting.scene:3:14: error: polygon 'bow' is not simple"
+  -- ${CONVERT} ${BAD}/self-intersecting.scene -o out.poly --svg out.svg)
+cspace_app_test(convert.bad_poly_counts --exit 1 --empty-stdout --absent out.scene
+  --stderr "count-mismatch.poly:5:1: error: more polygons than the counts on line 2 announce"
+  -- ${CONVERT} ${BAD}/count-mismatch.poly -o out.scene)
+cspace_app_test(convert.unwritable_output --exit 1 --empty-stdout
+  --stderr "cannot write /nonexistent-dir/out.scene"
+  -- ${CONVERT} ${DATA}/env1.scene -o /nonexistent-dir/out.scene)
+cspace_app_test(convert.scene_to_poly --exit 0 --exists env2.poly --empty-stdout
+  -- ${CONVERT} ${DATA}/env2.scene -o env2.poly)
+cspace_app_test(convert.to_wkt_stdout --exit 0 --stdout "POLYGON ((3 3, 4 3, 4 7, 3 7, 3 3))"
+  -- ${CONVERT} ${DATA}/env1.scene --to wkt)
+cspace_app_test(convert.svg_only --exit 0 --empty-stdout --xml env1.svg
+  -- ${CONVERT} ${DATA}/env1.scene --svg env1.svg)
+cspace_app_test(convert.from_override --exit 0 --stdout "rect P1 0 0 1 1"
+  -- ${CONVERT} ${PROJECT_SOURCE_DIR}/tests/data/square.txt --from wkt)

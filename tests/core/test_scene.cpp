@@ -1,0 +1,65 @@
+// SPDX-License-Identifier: MIT
+#include <cspace/error.hpp>
+#include <cspace/scene.hpp>
+#include <cspace/scene_io.hpp>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace cspace {
+namespace {
+
+ExactPoint2 at(const char* x, const char* y) { return {Decimal::parse(x), Decimal::parse(y)}; }
+
+TEST(Scene, PlacementIsCheckedExactlyAgainstBoundsEnclosuresAndObstacles) {
+  const Scene s = parse_scene(
+      "bounds 0 0 10 10\n"
+      "obstacle ring 1 1 9 1 9 9 1 9\n"
+      "hole ring 2 2 8 2 8 8 2 8\n");
+  std::size_t index = 99;
+  EXPECT_EQ(check_placement(s, at("0.5", "0.5")), PlacementProblem::none);
+  EXPECT_EQ(check_placement(s, at("1", "5")), PlacementProblem::none);  // on the boundary
+  EXPECT_EQ(check_placement(s, at("1.5", "5"), &index), PlacementProblem::inside_obstacle);
+  EXPECT_EQ(index, 0u);
+  EXPECT_EQ(check_placement(s, at("5", "5")), PlacementProblem::none);  // in the hole
+  EXPECT_EQ(check_placement(s, at("2", "5")), PlacementProblem::none);  // on the hole's edge
+  EXPECT_EQ(check_placement(s, at("10.000001", "5")), PlacementProblem::outside_bounds);
+  const Scene e = parse_scene("enclosure 0 0 4 0 0 4\n");
+  EXPECT_EQ(check_placement(e, at("2", "2")), PlacementProblem::none);
+  EXPECT_EQ(check_placement(e, at("2.5", "2")), PlacementProblem::outside_enclosures);
+}
+
+TEST(Scene, ValidateChecksScenesBuiltInCode) {
+  Scene s = parse_scene("bounds 0 0 10 10\nrect A 1 1 2 2\nstart 0 0\n");
+  EXPECT_NO_THROW(validate(s));
+  Scene dup = s;
+  dup.obstacles.push_back(dup.obstacles.front());
+  EXPECT_THROW(validate(dup), InvalidArgument);
+  Scene blocked = s;
+  blocked.start->position = at("2", "2");
+  EXPECT_THROW(validate(blocked), InvalidArgument);
+  Scene bad_name = s;
+  bad_name.obstacles[0].name = "two words";
+  EXPECT_THROW(validate(bad_name), InvalidArgument);
+  Scene bad_bounds = s;
+  bad_bounds.bounds->max.x = Decimal(0);
+  EXPECT_THROW(validate(bad_bounds), InvalidArgument);
+  Scene bad_robot = s;
+  bad_robot.robot = Robot{"r", Polygon{{at("0", "0"), at("1", "1"), at("2", "2")}}};
+  EXPECT_THROW(validate(bad_robot), InvalidArgument);
+}
+
+TEST(Scene, ExtentAndPoses) {
+  const Scene s = parse_scene("rect A 1 2 3 4\nstart 0 0 90\n");
+  const Box2 box = extent(s);
+  EXPECT_EQ(box.min, Point2(0, 0));
+  EXPECT_EQ(box.max, Point2(4, 6));
+  EXPECT_NEAR(s.start->to_pose().theta, M_PI / 2, 1e-15);
+  EXPECT_EQ(extent(Scene{}).max, Point2(1, 1));
+  EXPECT_NE(s.find_obstacle("A"), nullptr);
+  EXPECT_EQ(s.find_obstacle("B"), nullptr);
+}
+
+}  // namespace
+}  // namespace cspace

@@ -1,0 +1,74 @@
+// SPDX-License-Identifier: MIT
+// read -> write -> read gives back exactly what was read, in every format.
+#include <cspace/scene_io.hpp>
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+namespace cspace {
+namespace {
+
+const std::string kData = CSPACE_DATA_DIR;
+
+void expect_round_trip(const Scene& scene, SceneFormat format) {
+  const std::string text = cspace::format(scene, format);
+  const Scene again = parse(text, format);
+  EXPECT_EQ(again, scene) << text;
+  EXPECT_EQ(cspace::format(again, format), text);
+}
+
+TEST(RoundTrip, ShippedWorldsInEveryFormat) {
+  for (const char* name : {"env1", "env2", "narrow-gap"}) {
+    const Scene scene = read_scene_file(kData + "/" + name + ".scene");
+    expect_round_trip(scene, SceneFormat::scene);
+    expect_round_trip(parse_wkt(format_wkt(scene)), SceneFormat::wkt);
+    expect_round_trip(parse_poly(format_poly(scene)), SceneFormat::poly);
+  }
+}
+
+TEST(RoundTrip, EveryStatementAndAwkwardNumbers) {
+  const Scene scene = parse_scene(
+      "bounds -1e-7 -123456789012345678901234567890.5 1e300 7.25e2\n"
+      "enclosure -1e-7 -1 1e3 -1 1e3 700\n"
+      "obstacle A 0.1 0.2 0.30000000000000000000001 0.2 0.2 0.9\n"
+      "obstacle B 10 10 20 10 20 20 10 20\n"
+      "hole B 12 12 12 14 14 14\n"
+      "rect C 50 50 0.003 4e1\n"
+      "robot r -0.5 -0.25 0.5 -0.25 0.5 0.25 -0.5 0.25\n"
+      "start 500 100 -12.5\n"
+      "goal 900 300\n");
+  expect_round_trip(scene, SceneFormat::scene);
+  Scene without_holes = scene;
+  without_holes.obstacles.erase(without_holes.obstacles.begin() + 1);
+  expect_round_trip(parse_poly(format_poly(without_holes)), SceneFormat::poly);
+  expect_round_trip(parse_wkt(format_wkt(scene)), SceneFormat::wkt);
+  EXPECT_EQ(parse_wkt(format_wkt(scene)).obstacles[1].shape, scene.obstacles[1].shape);
+}
+
+TEST(RoundTrip, RandomScenesWithRandomDecimals) {
+  std::mt19937_64 rng(7);
+  std::uniform_int_distribution<long> digits(-99999999, 99999999);
+  std::uniform_int_distribution<int> scale(-9, 3);
+  auto positive = [](const Decimal& d) { return (d.sign() < 0 ? -d : d) + Decimal::parse("1e-12"); };
+  auto number = [&] {
+    return Decimal::parse(std::to_string(digits(rng)) + "e" + std::to_string(scale(rng)));
+  };
+  for (int trial = 0; trial < 200; ++trial) {
+    Scene scene;
+    const int n = 1 + trial % 5;
+    for (int k = 0; k < n; ++k) {
+      // A right triangle with a random corner and positive legs is always valid.
+      const Decimal x = number(), y = number();
+      const Decimal leg_a = positive(number()), leg_b = positive(number());
+      Polygon p{{{x, y}, {x + leg_a, y}, {x, y + leg_b}}};
+      scene.obstacles.push_back({"T" + std::to_string(k), {p, {}}});
+    }
+    // Beyond every obstacle (|coordinates| < 1e11), so the start is free.
+    scene.start = Placement{{Decimal::parse("1e12") + number(), number()}, number()};
+    expect_round_trip(scene, SceneFormat::scene);
+  }
+}
+
+}  // namespace
+}  // namespace cspace

@@ -1,0 +1,8 @@
+# SPDX-License-Identifier: MIT
+add_test(NAME package.find_package
+  COMMAND ${CMAKE_COMMAND}
+    -DCSPACE_BINARY_DIR=${PROJECT_BINARY_DIR}
+    -DCONSUMER_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
+    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/work
+    -DSCENE=${PROJECT_SOURCE_DIR}/data/env1.scene
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/run.cmake)

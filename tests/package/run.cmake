@@ -1,0 +1,40 @@
+# SPDX-License-Identifier: MIT
+# Installs cspace into a temporary prefix, builds tests/package/consumer against it with
+# find_package(cspace), and runs it on a shipped scene.
+# Inputs: CSPACE_BINARY_DIR, CONSUMER_DIR, WORK_DIR, SCENE.
+file(REMOVE_RECURSE "${WORK_DIR}")
+set(prefix "${WORK_DIR}/prefix")
+
+function(run)
+  execute_process(COMMAND ${ARGN} RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT status EQUAL 0)
+    message(FATAL_ERROR "failed (${status}): ${ARGN}\n${out}\n${err}")
+  endif()
+  set(last_output "${out}" PARENT_SCOPE)
+endfunction()
+
+run(${CMAKE_COMMAND} --install "${CSPACE_BINARY_DIR}" --prefix "${prefix}")
+foreach(f include/cspace/cspace.hpp include/cspace/export.hpp lib/cmake/cspace/cspaceConfig.cmake
+          lib/cmake/cspace/cspaceConfigVersion.cmake lib/libcspace.so.0.1.0)
+  if(NOT EXISTS "${prefix}/${f}")
+    # Debian's GNUInstallDirs may pick lib/<multiarch>; accept either.
+    file(GLOB_RECURSE found "${prefix}/*/${f}")
+    string(REPLACE "lib/" "" base "${f}")
+    file(GLOB_RECURSE found_any "${prefix}/*${base}")
+    if(NOT found AND NOT found_any)
+      message(FATAL_ERROR "install is missing ${f}")
+    endif()
+  endif()
+endforeach()
+file(GLOB_RECURSE detail_headers "${prefix}/include/cspace/detail/*")
+if(detail_headers)
+  message(FATAL_ERROR "private headers were installed: ${detail_headers}")
+endif()
+
+run(${CMAKE_COMMAND} -S "${CONSUMER_DIR}" -B "${WORK_DIR}/build" "-DCMAKE_PREFIX_PATH=${prefix}")
+run(${CMAKE_COMMAND} --build "${WORK_DIR}/build")
+run("${WORK_DIR}/build/consumer" "${SCENE}")
+message(STATUS "${last_output}")
+if(NOT last_output MATCHES "cspace 0.1.0\nobstacles: 2\n")
+  message(FATAL_ERROR "unexpected consumer output:\n${last_output}")
+endif()
