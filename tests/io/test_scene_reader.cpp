@@ -33,6 +33,11 @@ TEST(SceneReader, ReadsEveryShippedWorldAndRobot) {
   EXPECT_TRUE(read_scene_file(kData + "/robots/point.scene").robot->is_point());
   EXPECT_EQ(read_scene_file(kData + "/robots/box.scene").robot->name, "box");
   EXPECT_EQ(read_scene_file(kData + "/robots/l-shape.scene").robot->shape.vertices.size(), 6u);
+  // The full example of docs/file-formats.md.
+  const Scene rooms = read_scene_file(kData + "/two-rooms.scene");
+  EXPECT_EQ(rooms.obstacles.size(), 5u);
+  EXPECT_EQ(rooms.find_obstacle("courtyard")->shape.holes.size(), 1u);
+  EXPECT_EQ(rooms.goal->theta_degrees, Decimal(90));
 }
 
 TEST(SceneReader, ReadsEveryStatement) {

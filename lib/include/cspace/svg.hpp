@@ -54,8 +54,8 @@ class CSPACE_EXPORT SvgCanvas {
   /// A round marker of `radius_px` pixels.
   void marker(SvgLayer layer, const Point2& at, double radius_px, const SvgStyle& style,
               std::string_view title = {});
-  /// Text anchored at a world point, offset a little up and right.
-  void label(const Point2& at, std::string_view text, double size_px = 12.0);
+  /// Text at a world point: offset a little up and right of it, or centred on it.
+  void label(const Point2& at, std::string_view text, double size_px = 12.0, bool centred = false);
   /// A robot outline (body frame) placed at `pose`; a point robot (no vertices) draws a dot.
   void robot(const Polygon& body, const Pose2& pose, const SvgStyle& style);
 

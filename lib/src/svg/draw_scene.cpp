@@ -20,7 +20,7 @@ SvgCanvas draw_scene(const Scene& scene, const SvgPalette& palette) {
     for (const Polygon& h : o.shape.holes) holes.push_back(to_points(h));
     canvas.polygon(SvgLayer::obstacles, to_points(o.shape.outer), holes, palette.obstacle, o.name);
     const ExactBox2 box = bounding_box(o.shape.outer);
-    canvas.label((box.min.approx() + box.max.approx()) / 2.0, o.name);
+    canvas.label((box.min.approx() + box.max.approx()) / 2.0, o.name, 12.0, true);
   }
   for (const auto& [placement, name, style] :
        {std::tuple{&scene.start, "start", &palette.start},

@@ -140,10 +140,13 @@ void SvgCanvas::marker(SvgLayer layer, const Point2& at, double radius_px, const
                  "\"" + style_attr(style) + ">" + title_element(title) + "</circle>");
 }
 
-void SvgCanvas::label(const Point2& at, std::string_view text, double size_px) {
+void SvgCanvas::label(const Point2& at, std::string_view text, double size_px, bool centred) {
   const Point2 p = to_px(at);
-  add(SvgLayer::labels, "<text x=\"" + num(p.x() + 4) + "\" y=\"" + num(p.y() - 4) +
-                            "\" font-size=\"" + num(size_px) + "\">" + escape(text) + "</text>");
+  const std::string position =
+      centred ? "x=\"" + num(p.x()) + "\" y=\"" + num(p.y() + size_px / 3) + "\" text-anchor=\"middle\""
+              : "x=\"" + num(p.x() + 4) + "\" y=\"" + num(p.y() - 4) + "\"";
+  add(SvgLayer::labels, "<text " + position + " font-size=\"" + num(size_px) + "\">" +
+                            escape(text) + "</text>");
 }
 
 void SvgCanvas::robot(const Polygon& body, const Pose2& pose, const SvgStyle& style) {
