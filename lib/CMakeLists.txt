@@ -10,6 +10,9 @@ add_library(cspace SHARED
   src/core/exact.cpp
   src/core/scene.cpp
   src/core/text.cpp
+  src/cspace/minkowski.cpp
+  src/cspace/overlap.cpp
+  src/cspace/region.cpp
   src/geometry/cgal_convert.cpp
   src/geometry/polygon.cpp
   src/geometry/validate.cpp

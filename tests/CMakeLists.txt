@@ -8,6 +8,9 @@ add_executable(cspace_tests
   core/test_exact.cpp
   core/test_polygon.cpp
   core/test_scene.cpp
+  cspace/test_minkowski.cpp
+  cspace/test_overlap.cpp
+  cspace/test_region.cpp
   io/test_scene_reader.cpp
   io/test_errors.cpp
   io/test_wkt.cpp

@@ -4,7 +4,10 @@
 
 #include <cspace/error.hpp>
 #include <cspace/exact.hpp>
+#include <cspace/minkowski.hpp>
+#include <cspace/overlap.hpp>
 #include <cspace/polygon.hpp>
+#include <cspace/region.hpp>
 #include <cspace/scene.hpp>
 #include <cspace/scene_io.hpp>
 #include <cspace/svg.hpp>

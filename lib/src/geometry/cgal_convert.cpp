@@ -18,8 +18,11 @@ FT to_ft(const Decimal& d) {
     text += "/1";
     text.append(static_cast<std::size_t>(-d.exponent()), '0');
   }
-  using Exact = FT::ET;
-  return FT(Exact(text));
+  FT::ET exact(text);
+  // GMP's string reader does not reduce the fraction, and exact comparisons assume reduced
+  // fractions: 1500/1000 would compare unequal to 3/2.
+  exact.canonicalize();
+  return FT(exact);
 }
 
 CPolygon to_cgal(const Polygon& polygon) {

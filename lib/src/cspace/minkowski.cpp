@@ -1,0 +1,258 @@
+// SPDX-License-Identifier: MIT
+// Exact Minkowski sums, exact rotations and C-obstacles.
+#include <cspace/error.hpp>
+#include <cspace/minkowski.hpp>
+
+#include "detail/cobstacle.hpp"
+#include "detail/region_impl.hpp"
+
+#include <CGAL/Gmpz.h>
+#include <CGAL/Polygon_set_2.h>
+#include <CGAL/Polygon_triangulation_decomposition_2.h>
+#include <CGAL/convex_hull_2.h>
+#include <CGAL/minkowski_sum_2.h>
+#include <CGAL/rational_rotation.h>
+
+#include <cmath>
+#include <iterator>
+
+namespace cspace {
+
+using detail::CPoint;
+using detail::CPolygon;
+using detail::CPolygonWithHoles;
+using detail::FT;
+
+namespace detail {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+bool is_convex_polygon(const CPolygonWithHoles& p) {
+  return p.number_of_holes() == 0 && p.outer_boundary().is_convex();
+}
+
+// Sum of two convex polygons: the convex hull of all vertex sums.
+CPolygon convex_sum(const CPolygon& a, const CPolygon& b) {
+  std::vector<CPoint> sums;
+  sums.reserve(a.size() * b.size());
+  for (const CPoint& p : a.container()) {
+    for (const CPoint& q : b.container()) sums.emplace_back(p.x() + q.x(), p.y() + q.y());
+  }
+  CPolygon hull;
+  CGAL::convex_hull_2(sums.begin(), sums.end(), std::back_inserter(hull.container()));
+  return hull;
+}
+
+}  // namespace
+
+std::vector<CPolygon> convex_pieces(const CPolygonWithHoles& p) {
+  if (is_convex_polygon(p)) return {p.outer_boundary()};
+  std::vector<CPolygon> pieces;
+  CGAL::Polygon_triangulation_decomposition_2<Kernel> decompose;
+  decompose(p, std::back_inserter(pieces));
+  return pieces;
+}
+
+namespace {
+
+Region sum_of_convex_pieces(const CPolygonWithHoles& a, const CPolygonWithHoles& b) {
+  const std::vector<CPolygon> pa = convex_pieces(a);
+  const std::vector<CPolygon> pb = convex_pieces(b);
+  std::vector<CPolygon> sums;
+  sums.reserve(pa.size() * pb.size());
+  for (const CPolygon& x : pa) {
+    for (const CPolygon& y : pb) sums.push_back(counterclockwise(convex_sum(x, y)));
+  }
+  CGAL::Polygon_set_2<Kernel> set;
+  set.join(sums.begin(), sums.end());
+  std::vector<CPolygonWithHoles> out;
+  set.polygons_with_holes(std::back_inserter(out));
+  return make_region(std::move(out));
+}
+
+}  // namespace
+
+Region minkowski_sum_exact(const CPolygonWithHoles& a, const CPolygonWithHoles& b,
+                           MinkowskiMethod method) {
+  const bool holes = a.number_of_holes() > 0 || b.number_of_holes() > 0;
+  if (method == MinkowskiMethod::automatic) {
+    if (is_convex_polygon(a) && is_convex_polygon(b)) {
+      return make_region({CPolygonWithHoles(counterclockwise(convex_sum(a.outer_boundary(), b.outer_boundary())))});
+    }
+    method = holes ? MinkowskiMethod::convex_pieces : MinkowskiMethod::reduced_convolution;
+  }
+  switch (method) {
+    case MinkowskiMethod::convex_pieces:
+      return sum_of_convex_pieces(a, b);
+    case MinkowskiMethod::full_convolution:
+      if (holes) throw InvalidArgument("full convolution does not take polygons with holes");
+      return make_region({oriented(CGAL::minkowski_sum_by_full_convolution_2(a.outer_boundary(),
+                                                                             b.outer_boundary()))});
+    case MinkowskiMethod::reduced_convolution:
+    case MinkowskiMethod::automatic:
+      break;
+  }
+  CPolygonWithHoles sum;
+  if (b.number_of_holes() == 0) {
+    sum = CGAL::minkowski_sum_by_reduced_convolution_2(a, b.outer_boundary());
+  } else if (a.number_of_holes() == 0) {
+    sum = CGAL::minkowski_sum_by_reduced_convolution_2(b, a.outer_boundary());
+  } else {
+    sum = CGAL::minkowski_sum_by_reduced_convolution_2(a, b);
+  }
+  return make_region({oriented(std::move(sum))});
+}
+
+RationalRotation rational_rotation(double theta_degrees) {
+  if (!std::isfinite(theta_degrees)) throw InvalidArgument("heading must be a finite angle");
+  double t = std::fmod(theta_degrees, 360.0);
+  if (t < 0) t += 360.0;
+  RationalRotation r;
+  r.info.requested_degrees = theta_degrees;
+  // Multiples of 90 degrees are exact with integer sine and cosine.
+  if (t == 0.0 || t == 90.0 || t == 180.0 || t == 270.0) {
+    const int quarter = static_cast<int>(t / 90.0);
+    const int sines[4] = {0, 1, 0, -1};
+    const int cosines[4] = {1, 0, -1, 0};
+    r.sin = sines[quarter];
+    r.cos = cosines[quarter];
+    r.info.actual_degrees = theta_degrees;
+    r.info.error_bound = 0.0;
+    return r;
+  }
+  CGAL::Gmpz s, c, d;
+  const CGAL::Gmpz eps_num(1), eps_den(1000000000);  // kRotationTolerance = 1e-9
+  CGAL::rational_rotation_approximation(t * kPi / 180.0, s, c, d, eps_num, eps_den);
+  auto ratio = [&](const CGAL::Gmpz& numerator) {
+    FT::ET q(mpz_class(numerator.mpz()), mpz_class(d.mpz()));
+    q.canonicalize();
+    return FT(q);
+  };
+  r.sin = ratio(s);
+  r.cos = ratio(c);
+  const double actual = std::atan2(CGAL::to_double(r.sin), CGAL::to_double(r.cos)) * 180.0 / kPi;
+  // Report the heading in the caller's range: requested plus the (tiny) rotation error.
+  double delta = actual - t;
+  if (delta > 180.0) delta -= 360.0;
+  if (delta < -180.0) delta += 360.0;
+  r.info.actual_degrees = theta_degrees + delta;
+  r.info.error_bound = kRotationTolerance;
+  return r;
+}
+
+CPolygon reflected_robot(const Polygon& robot, const RationalRotation& rotation) {
+  CPolygon out;
+  for (const ExactPoint2& v : robot.vertices) {
+    const FT x = to_ft(v.x), y = to_ft(v.y);
+    // −R(θ)·v: rotate, then reflect through the origin (a rotation by π, orientation kept).
+    out.push_back(CPoint(-(rotation.cos * x - rotation.sin * y), -(rotation.sin * x + rotation.cos * y)));
+  }
+  return counterclockwise(std::move(out));
+}
+
+Region cobstacle_exact(const CPolygonWithHoles& obstacle, const CPolygon& reflected_robot) {
+  if (reflected_robot.is_empty()) return make_region({obstacle});
+  return minkowski_sum_exact(obstacle, CPolygonWithHoles(reflected_robot), MinkowskiMethod::automatic);
+}
+
+}  // namespace detail
+
+Region minkowski_sum(const PolygonWithHoles& a, const PolygonWithHoles& b, MinkowskiMethod method) {
+  validate(a, "first summand");
+  validate(b, "second summand");
+  return detail::minkowski_sum_exact(detail::oriented(detail::to_cgal(a)),
+                                     detail::oriented(detail::to_cgal(b)), method);
+}
+
+ExactRotation exact_rotation(double theta_degrees) {
+  return detail::rational_rotation(theta_degrees).info;
+}
+
+namespace {
+
+using detail::make_region;
+
+CPolygon box_polygon(const FT& x0, const FT& y0, const FT& x1, const FT& y1) {
+  CPolygon box;
+  box.push_back(CPoint(x0, y0));
+  box.push_back(CPoint(x1, y0));
+  box.push_back(CPoint(x1, y1));
+  box.push_back(CPoint(x0, y1));
+  return box;
+}
+
+// Positions p with p + R(θ)·robot inside the closed enclosure E: (E ⊕ −R) minus the positions
+// where the robot meets E's boundary, ∂E ⊕ −R (a union of convex hulls of an edge and a convex
+// piece of −R). The robot is connected, so what is left has it strictly inside; regularising
+// closes it again.
+Region eroded(const Polygon& enclosure, const CPolygon& reflected) {
+  const CPolygonWithHoles e(detail::counterclockwise(detail::to_cgal(enclosure)));
+  const Region reachable = detail::minkowski_sum_exact(e, CPolygonWithHoles(reflected),
+                                                       MinkowskiMethod::automatic);
+  std::vector<CPolygon> pieces = detail::convex_pieces(CPolygonWithHoles(reflected));
+  std::vector<Region> sweeps;
+  for (auto edge = e.outer_boundary().edges_begin(); edge != e.outer_boundary().edges_end(); ++edge) {
+    for (const CPolygon& piece : pieces) {
+      std::vector<CPoint> sums;
+      for (const CPoint& q : piece.container()) {
+        sums.emplace_back(edge->source().x() + q.x(), edge->source().y() + q.y());
+        sums.emplace_back(edge->target().x() + q.x(), edge->target().y() + q.y());
+      }
+      CPolygon hull;
+      CGAL::convex_hull_2(sums.begin(), sums.end(), std::back_inserter(hull.container()));
+      sweeps.push_back(make_region({CPolygonWithHoles(detail::counterclockwise(std::move(hull)))}));
+    }
+  }
+  return reachable.subtracted(Region::union_of(sweeps));
+}
+
+}  // namespace
+
+Region free_space(const Scene& scene, const Polygon& robot, double theta_degrees) {
+  if (!scene.bounds && scene.enclosures.empty()) {
+    throw InvalidArgument("free space needs bounds or enclosures: without them it is unbounded");
+  }
+  if (!robot.vertices.empty()) validate(PolygonWithHoles{robot, {}}, "robot");
+  const detail::RationalRotation rotation = detail::rational_rotation(theta_degrees);
+  const CPolygon reflected = detail::reflected_robot(robot, rotation);
+
+  std::optional<Region> workspace;
+  if (scene.bounds) {
+    // The robot at p stays inside [xmin, xmax] when xmin <= p + min(R.x) and p + max(R.x) <= xmax;
+    // R = −reflected, so min(R.x) = −max(reflected.x).
+    FT x0 = detail::to_ft(scene.bounds->min.x), y0 = detail::to_ft(scene.bounds->min.y);
+    FT x1 = detail::to_ft(scene.bounds->max.x), y1 = detail::to_ft(scene.bounds->max.y);
+    if (!reflected.is_empty()) {
+      x0 += reflected.right_vertex()->x();
+      x1 += reflected.left_vertex()->x();
+      y0 += reflected.top_vertex()->y();
+      y1 += reflected.bottom_vertex()->y();
+    }
+    workspace = (x0 < x1 && y0 < y1) ? make_region({CPolygonWithHoles(box_polygon(x0, y0, x1, y1))})
+                                     : Region();
+  }
+  if (!scene.enclosures.empty()) {
+    std::vector<Region> inside;
+    for (const Polygon& e : scene.enclosures) {
+      inside.push_back(reflected.is_empty() ? Region(e) : eroded(e, reflected));
+    }
+    const Region enclosed = Region::union_of(inside);
+    workspace = workspace ? workspace->intersected(enclosed) : enclosed;
+  }
+  std::vector<Region> blocked;
+  for (const Obstacle& o : scene.obstacles) {
+    blocked.push_back(detail::cobstacle_exact(detail::oriented(detail::to_cgal(o.shape)), reflected));
+  }
+  return workspace->subtracted(Region::union_of(blocked));
+}
+
+Region cobstacle(const PolygonWithHoles& obstacle, const Polygon& robot, double theta_degrees) {
+  validate(obstacle, "obstacle");
+  if (!robot.vertices.empty()) validate(PolygonWithHoles{robot, {}}, "robot");
+  const detail::RationalRotation rotation = detail::rational_rotation(theta_degrees);
+  return detail::cobstacle_exact(detail::oriented(detail::to_cgal(obstacle)),
+                                 detail::reflected_robot(robot, rotation));
+}
+
+}  // namespace cspace

@@ -1,0 +1,32 @@
+// SPDX-License-Identifier: MIT
+// Private: exact pieces of C-obstacle construction shared by minkowski.cpp, free_space.cpp
+// and overlap.cpp.
+#pragma once
+
+#include <cspace/minkowski.hpp>
+
+#include "detail/region_impl.hpp"
+
+namespace cspace::detail {
+
+/// An exact rotation: sin² + cos² = 1 exactly.
+struct RationalRotation {
+  FT sin = 0;
+  FT cos = 1;
+  ExactRotation info;
+};
+
+/// The rotation cspace uses for a heading (multiples of 90° exact, else within 1e-9).
+RationalRotation rational_rotation(double theta_degrees);
+/// −R(θ)·robot as a counter-clockwise exact polygon (empty for a point robot).
+CPolygon reflected_robot(const Polygon& robot, const RationalRotation& rotation);
+/// A ⊕ reflected robot; the obstacle itself for a point robot. `obstacle` must be oriented.
+Region cobstacle_exact(const CPolygonWithHoles& obstacle, const CPolygon& reflected_robot);
+/// Convex pieces covering an oriented polygon with holes (itself when convex, else a
+/// constrained triangulation), counter-clockwise.
+std::vector<CPolygon> convex_pieces(const CPolygonWithHoles& polygon);
+/// The sum of two oriented polygons with holes by the given method.
+Region minkowski_sum_exact(const CPolygonWithHoles& a, const CPolygonWithHoles& b,
+                           MinkowskiMethod method);
+
+}  // namespace cspace::detail
