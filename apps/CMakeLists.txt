@@ -5,4 +5,10 @@ add_executable(cspace-convert cspace-convert/main.cpp)
 target_link_libraries(cspace-convert PRIVATE cspace::cspace CLI11::CLI11)
 cspace_set_warnings(cspace-convert)
 
-install(TARGETS cspace-convert RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+find_package(nlohmann_json 3 REQUIRED)
+
+add_executable(cspace-overlap cspace-overlap/main.cpp)
+target_link_libraries(cspace-overlap PRIVATE cspace::cspace CLI11::CLI11 nlohmann_json::nlohmann_json)
+cspace_set_warnings(cspace-overlap)
+
+install(TARGETS cspace-convert cspace-overlap RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

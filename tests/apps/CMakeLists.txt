@@ -37,3 +37,29 @@ cspace_app_test(convert.svg_only --exit 0 --empty-stdout --xml env1.svg
   -- ${CONVERT} ${DATA}/env1.scene --svg env1.svg)
 cspace_app_test(convert.from_override --exit 0 --stdout "rect P1 0 0 1 1"
   -- ${CONVERT} ${PROJECT_SOURCE_DIR}/tests/data/square.txt --from wkt)
+
+set(OVERLAP $<TARGET_FILE:cspace-overlap>)
+cspace_app_test(overlap.help --exit 0 --stdout "Usage" --stdout "--thetas" -- ${OVERLAP} --help)
+cspace_app_test(overlap.narrow_gap --exit 0 --stdout "closed passage" --stdout "overlapping (area 4.55)"
+  -- ${OVERLAP} ${DATA}/narrow-gap.scene)
+cspace_app_test(overlap.robot_rect_exact --exit 0 --stdout "touching  closed passage (zero clearance)"
+  -- ${OVERLAP} ${DATA}/passages.scene --robot-rect 1 0.5)
+cspace_app_test(overlap.thetas --exit 0 --stdout "open at 90, 270" --stdout "closed at every heading"
+  -- ${OVERLAP} ${DATA}/passages.scene --thetas 4)
+cspace_app_test(overlap.json --exit 0 --stdout "\"closed_passages\": 1" --stdout "\"contact\": \"overlapping\""
+  -- ${OVERLAP} ${DATA}/narrow-gap.scene --json)
+cspace_app_test(overlap.svg_and_wkt --exit 0 --xml gap.svg --exists gap.wkt
+  -- ${OVERLAP} ${DATA}/narrow-gap.scene --svg gap.svg --wkt gap.wkt)
+cspace_app_test(overlap.theta_and_thetas --exit 2 --empty-stdout -- ${OVERLAP} ${DATA}/env1.scene --theta 5 --thetas 4)
+cspace_app_test(overlap.robot_and_rect --exit 2 --empty-stdout
+  -- ${OVERLAP} ${DATA}/env1.scene --robot ${DATA}/robots/box.scene --robot-rect 1 1)
+cspace_app_test(overlap.rect_not_positive --exit 2 --empty-stdout --stderr "must be positive"
+  -- ${OVERLAP} ${DATA}/env1.scene --robot-rect 0 1)
+cspace_app_test(overlap.rect_not_a_number --exit 2 --empty-stdout --stderr "'wide' is not a number"
+  -- ${OVERLAP} ${DATA}/env1.scene --robot-rect wide 1)
+cspace_app_test(overlap.robot_file_without_robot --exit 1 --empty-stdout --absent out.svg
+  --stderr "env2.scene:1:1: error: the file has no 'robot' statement"
+  -- ${OVERLAP} ${DATA}/env1.scene --robot ${DATA}/env2.scene --svg out.svg)
+cspace_app_test(overlap.bad_scene_writes_nothing --exit 1 --empty-stdout --absent out.svg --absent out.wkt
+  --stderr "self-intersecting.scene:3:14: error:"
+  -- ${OVERLAP} ${BAD}/self-intersecting.scene --svg out.svg --wkt out.wkt)

@@ -2,6 +2,7 @@
 #include <cspace/error.hpp>
 #include <cspace/minkowski.hpp>
 #include <cspace/region.hpp>
+#include <cspace/scene_io.hpp>
 
 #include "random_polygons.hpp"
 
@@ -34,6 +35,10 @@ TEST(Region, BooleanOperationsAreExact) {
   EXPECT_EQ(to_wkt(Region()), "POLYGON EMPTY");
   EXPECT_EQ(to_wkt(box("0", "0", "1", "0.5")), "MULTIPOLYGON (((0 0, 1 0, 1 0.5, 0 0.5, 0 0)))");
   EXPECT_THROW(box("0", "0", "0", "1"), InvalidArgument);
+  // The WKT reads back (as doubles printed with 17 digits) to the same shapes.
+  const Scene back = parse_wkt(to_wkt(ring.united(box("5", "5", "6", "6"))));
+  ASSERT_EQ(back.obstacles.size(), 2u);
+  EXPECT_EQ(back.obstacles[0].shape.holes.size() + back.obstacles[1].shape.holes.size(), 1u);
 }
 
 TEST(Region, ContactIsExactForDecimalText) {

@@ -6,6 +6,7 @@
 #include <cspace/polygon.hpp>
 #include <cspace/scene.hpp>
 
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -90,6 +91,8 @@ struct SvgPalette {
 
 /// A canvas for `scene` with its bounds, enclosures, obstacles (labelled with their names),
 /// the robot at start and goal, and the start and goal markers. Apps add their own layers.
-CSPACE_EXPORT SvgCanvas draw_scene(const Scene& scene, const SvgPalette& palette = {});
+/// The view is `view` when given, else extent(scene).
+CSPACE_EXPORT SvgCanvas draw_scene(const Scene& scene, const SvgPalette& palette = {},
+                                   const std::optional<Box2>& view = std::nullopt);
 
 }  // namespace cspace

@@ -4,8 +4,8 @@
 
 namespace cspace {
 
-SvgCanvas draw_scene(const Scene& scene, const SvgPalette& palette) {
-  SvgCanvas canvas(extent(scene));
+SvgCanvas draw_scene(const Scene& scene, const SvgPalette& palette, const std::optional<Box2>& view) {
+  SvgCanvas canvas(view ? *view : extent(scene));
   if (scene.bounds) {
     const Point2 a = scene.bounds->min.approx();
     const Point2 b = scene.bounds->max.approx();

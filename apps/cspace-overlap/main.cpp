@@ -1,0 +1,244 @@
+// SPDX-License-Identifier: MIT
+// cspace-overlap: which obstacles and which C-obstacles overlap, and which passages are closed.
+#include <cspace/cspace.hpp>
+
+#include "../common/cli.hpp"
+#include "../common/robot.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <sstream>
+
+namespace {
+
+using namespace cspace;
+
+constexpr std::size_t kListAllPairsUpTo = 6;  // obstacles; above this only meeting pairs are listed
+
+std::string degrees(double d) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", d);
+  return buf;
+}
+
+std::string relation_text(const Relation& r) {
+  if (r.contact != Contact::overlapping) return to_string(r.contact);
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "overlapping (area %.6g)", r.overlap_area);
+  return buf;
+}
+
+// Every pair to show: the analysis's meeting pairs, plus the disjoint ones for small scenes.
+std::vector<PairOverlap> pairs_to_show(const OverlapAnalysis& a) {
+  if (a.obstacle_count > kListAllPairsUpTo) return a.pairs;
+  std::vector<PairOverlap> all;
+  std::size_t next = 0;
+  for (std::size_t i = 0; i < a.obstacle_count; ++i) {
+    for (std::size_t j = i + 1; j < a.obstacle_count; ++j) {
+      if (next < a.pairs.size() && a.pairs[next].a == i && a.pairs[next].b == j) {
+        all.push_back(a.pairs[next++]);
+      } else {
+        all.push_back(PairOverlap{i, j, {}, std::vector<Relation>(a.thetas_degrees.size())});
+      }
+    }
+  }
+  return all;
+}
+
+std::string table(const Scene& scene, const std::string& path, const Robot& robot, const OverlapAnalysis& a,
+                  double milliseconds) {
+  std::ostringstream out;
+  const std::size_t n = scene.obstacles.size();
+  out << "scene: " << path << " (" << n << " obstacles, " << n * (n - 1) / 2 << " pairs)\n";
+  out << "robot: " << robot.name;
+  if (robot.is_point()) out << " (point robot: C-obstacles are the obstacles)";
+  else out << " (" << robot.shape.vertices.size() << " vertices)";
+  out << "\nheadings (degrees):";
+  for (double t : a.thetas_degrees) out << ' ' << degrees(t);
+  out << "\n\n";
+  const bool one = a.thetas_degrees.size() == 1;
+  std::size_t width = 4;
+  for (const Obstacle& o : scene.obstacles) width = std::max(width, o.name.size());
+  char line[512];
+  std::snprintf(line, sizeof line, "%-*s  %-*s  %-28s  %s\n", static_cast<int>(width), "A",
+                static_cast<int>(width), "B", "workspace", one ? "C-space" : "C-space by heading");
+  out << line;
+  std::size_t closed = 0, opening = 0;
+  for (const PairOverlap& p : pairs_to_show(a)) {
+    std::string cspace;
+    if (one) {
+      cspace = relation_text(p.cspace[0]);
+      if (p.closed_passage(0)) cspace += p.cspace[0].contact == Contact::touching ? "  closed passage (zero clearance)" : "  closed passage";
+    } else {
+      std::string open_at;
+      for (std::size_t k = 0; k < p.cspace.size(); ++k) {
+        cspace += (k ? " " : "") + degrees(a.thetas_degrees[k]) + ":" + to_string(p.cspace[k].contact);
+        if (p.cspace[k].contact == Contact::disjoint) open_at += (open_at.empty() ? "" : ", ") + degrees(a.thetas_degrees[k]);
+      }
+      if (p.workspace.contact == Contact::disjoint) {
+        cspace += open_at.empty() ? "  closed at every heading" : "  open at " + open_at;
+      }
+    }
+    bool any_closed = false;
+    for (std::size_t k = 0; k < p.cspace.size(); ++k) any_closed = any_closed || p.closed_passage(k);
+    closed += any_closed;
+    opening += p.opens_at_some_heading();
+    std::snprintf(line, sizeof line, "%-*s  %-*s  %-28s  ", static_cast<int>(width), scene.obstacles[p.a].name.c_str(),
+                  static_cast<int>(width), scene.obstacles[p.b].name.c_str(), relation_text(p.workspace).c_str());
+    out << line << cspace << '\n';
+  }
+  if (n > kListAllPairsUpTo) {
+    out << "(" << n * (n - 1) / 2 - a.pairs.size() << " other pairs: disjoint in the workspace and in C-space)\n";
+  }
+  out << "\nclosed passages: " << closed;
+  if (!one) out << " (" << opening << " open at some heading)";
+  std::snprintf(line, sizeof line, "\nbroad phase: %zu candidate pairs; analysis took %.1f ms\n", a.candidate_pairs, milliseconds);
+  out << line;
+  return out.str();
+}
+
+nlohmann::json relation_json(const Relation& r) {
+  return {{"contact", to_string(r.contact)}, {"overlap_area", r.overlap_area}};
+}
+
+nlohmann::json to_json(const Scene& scene, const std::string& path, const Robot& robot, const OverlapAnalysis& a,
+                       double milliseconds) {
+  nlohmann::json j;
+  j["scene"] = path;
+  j["robot"] = {{"name", robot.name}, {"point", robot.is_point()}, {"vertices", robot.shape.vertices.size()}};
+  j["headings"] = nlohmann::json::array();
+  for (const ExactRotation& r : a.rotations) {
+    j["headings"].push_back({{"requested_degrees", r.requested_degrees},
+                             {"actual_degrees", r.actual_degrees},
+                             {"error_bound_radians", r.error_bound}});
+  }
+  j["obstacles"] = nlohmann::json::array();
+  for (const Obstacle& o : scene.obstacles) j["obstacles"].push_back(o.name);
+  j["pairs"] = nlohmann::json::array();
+  std::size_t closed = 0;
+  for (const PairOverlap& p : a.pairs) {
+    nlohmann::json pj{{"a", scene.obstacles[p.a].name}, {"b", scene.obstacles[p.b].name},
+                      {"workspace", relation_json(p.workspace)}};
+    pj["cspace"] = nlohmann::json::array();
+    pj["closed_at_degrees"] = nlohmann::json::array();
+    pj["open_at_degrees"] = nlohmann::json::array();
+    bool any_closed = false;
+    for (std::size_t k = 0; k < p.cspace.size(); ++k) {
+      nlohmann::json c = relation_json(p.cspace[k]);
+      c["heading_degrees"] = a.thetas_degrees[k];
+      pj["cspace"].push_back(c);
+      if (p.closed_passage(k)) {
+        pj["closed_at_degrees"].push_back(a.thetas_degrees[k]);
+        any_closed = true;
+      } else if (p.workspace.contact == Contact::disjoint) {
+        pj["open_at_degrees"].push_back(a.thetas_degrees[k]);
+      }
+    }
+    pj["closed_passage"] = any_closed;
+    closed += any_closed;
+    j["pairs"].push_back(pj);
+  }
+  j["pairs_note"] = "pairs not listed are disjoint in the workspace and at every heading";
+  j["closed_passages"] = closed;
+  j["obstacle_pairs"] = scene.obstacles.size() * (scene.obstacles.size() - (scene.obstacles.empty() ? 0 : 1)) / 2;
+  j["candidate_pairs"] = a.candidate_pairs;
+  j["milliseconds"] = milliseconds;
+  return j;
+}
+
+void draw_region(SvgCanvas& canvas, SvgLayer layer, const Region& region, const SvgStyle& style,
+                 std::string_view title) {
+  for (const ApproxPolygon& p : region.polygons()) canvas.polygon(layer, p.outer, p.holes, style, title);
+}
+
+std::string picture(const Scene& scene, const OverlapAnalysis& a) {
+  SvgPalette palette;
+  // Grow the view so C-obstacles that reach past the bounds still show.
+  Box2 view = extent(scene);
+  for (const Region& q : a.cobstacles[0]) {
+    if (q.empty()) continue;
+    const Box2 b = q.bounding_box();
+    view.min = view.min.cwiseMin(b.min);
+    view.max = view.max.cwiseMax(b.max);
+  }
+  SvgCanvas canvas = draw_scene(scene, palette, view);
+  for (std::size_t i = 0; i < scene.obstacles.size(); ++i) {
+    draw_region(canvas, SvgLayer::cobstacles, a.cobstacles[0][i], palette.cobstacle, "Q " + scene.obstacles[i].name);
+  }
+  SvgStyle passage{"none", "#c0392b", 2.0, 1.0, "6 4"};
+  for (const PairOverlap& p : a.pairs) {
+    const Relation& c = p.cspace[0];
+    if (c.contact == Contact::overlapping) {
+      draw_region(canvas, SvgLayer::overlaps, a.cobstacles[0][p.a].intersected(a.cobstacles[0][p.b]), palette.overlap,
+                  "Q " + scene.obstacles[p.a].name + " and Q " + scene.obstacles[p.b].name + " overlap");
+    }
+    if (p.closed_passage(0)) {
+      const ExactBox2 ba = bounding_box(scene.obstacles[p.a].shape.outer);
+      const ExactBox2 bb = bounding_box(scene.obstacles[p.b].shape.outer);
+      const Point2 ca = (ba.min.approx() + ba.max.approx()) / 2, cb = (bb.min.approx() + bb.max.approx()) / 2;
+      canvas.segment(SvgLayer::overlaps, ca, cb, passage);
+      canvas.label((ca + cb) / 2, "closed");
+    }
+  }
+  return canvas.str();
+}
+
+std::string wkt(const Scene& scene, const OverlapAnalysis& a) {
+  std::string out;
+  for (std::size_t k = 0; k < a.cobstacles.size(); ++k) {
+    for (std::size_t i = 0; i < scene.obstacles.size(); ++i) out += to_wkt(a.cobstacles[k][i]) + "\n";
+  }
+  return out;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "For every pair of obstacles of a scene: do they meet in the workspace, and do their\n"
+      "C-space obstacles Q = A + (-R) for the robot R? Pairs disjoint in the workspace whose\n"
+      "C-obstacles meet are closed passages: the robot cannot pass between them. All decisions\n"
+      "are exact for the decimal numbers as written."};
+  std::string scene_path, robot_file, svg_path, wkt_path;
+  std::vector<std::string> robot_rect;
+  double theta = 0.0;
+  int thetas = 0;
+  bool json = false;
+  app.add_option("SCENE", scene_path, "scene file (.scene, .wkt or .poly)")->required();
+  cspace::apps::add_robot_options(app, robot_file, robot_rect);
+  auto* theta_option = app.add_option("--theta", theta, "robot heading in degrees (default 0)");
+  auto* thetas_option = app.add_option("--thetas", thetas, "analyse N headings 0, 360/N, ... degrees")
+                            ->check(CLI::Range(1, 3600));
+  theta_option->excludes(thetas_option);
+  app.add_flag("--json", json, "print JSON instead of the table");
+  app.add_option("--svg", svg_path, "draw obstacles, C-obstacles (first heading), overlaps and closed passages");
+  app.add_option("--wkt", wkt_path, "write the C-obstacles as WKT, one MULTIPOLYGON per obstacle and heading");
+
+  return cspace::apps::run(app, argc, argv, [&] {
+    const Scene scene = read_scene_file(scene_path);
+    const Robot robot = cspace::apps::choose_robot(scene, robot_file, robot_rect);
+    OverlapOptions options;
+    if (thetas > 0) {
+      options.thetas_degrees.clear();
+      for (int k = 0; k < thetas; ++k) options.thetas_degrees.push_back(360.0 * k / thetas);
+    } else {
+      options.thetas_degrees = {theta};
+    }
+    const auto t0 = std::chrono::steady_clock::now();
+    const OverlapAnalysis analysis = analyse_overlaps(scene, robot.shape, options);
+    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+
+    // Everything is produced before anything is written.
+    const std::string report = json ? to_json(scene, scene_path, robot, analysis, ms).dump(2) + "\n"
+                                    : table(scene, scene_path, robot, analysis, ms);
+    const std::string svg = svg_path.empty() ? std::string() : picture(scene, analysis);
+    const std::string cobstacles = wkt_path.empty() ? std::string() : wkt(scene, analysis);
+    if (!svg_path.empty()) write_file_atomically(svg_path, svg);
+    if (!wkt_path.empty()) write_file_atomically(wkt_path, cobstacles);
+    std::cout << report;
+    return 0;
+  });
+}
