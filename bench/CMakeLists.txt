@@ -1,0 +1,8 @@
+# SPDX-License-Identifier: MIT
+# Google Benchmark programs; results are recorded in docs/performance.md.
+find_package(benchmark REQUIRED)
+
+add_executable(bench_overlap bench_overlap.cpp)
+target_link_libraries(bench_overlap PRIVATE cspace::cspace benchmark::benchmark)
+target_include_directories(bench_overlap PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+cspace_set_warnings(bench_overlap)
