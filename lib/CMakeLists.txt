@@ -24,6 +24,8 @@ add_library(cspace SHARED
   src/io/wkt.cpp
   src/io/poly.cpp
   src/io/formats.cpp
+  src/visibility/geometry.cpp
+  src/visibility/visibility_graph.cpp
   src/svg/svg.cpp
   src/svg/draw_scene.cpp
 )

@@ -17,8 +17,10 @@ add_executable(cspace_tests
   io/test_poly.cpp
   io/test_round_trip.cpp
   svg/test_svg.cpp
+  visibility/test_visibility_graph.cpp
 )
 target_link_libraries(cspace_tests PRIVATE cspace::cspace GTest::gtest_main)
+target_include_directories(cspace_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(cspace_tests PRIVATE
   CSPACE_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
   CSPACE_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"

@@ -12,3 +12,4 @@
 #include <cspace/scene_io.hpp>
 #include <cspace/svg.hpp>
 #include <cspace/version.hpp>
+#include <cspace/visibility_graph.hpp>

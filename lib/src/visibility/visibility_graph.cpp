@@ -1,0 +1,359 @@
+// SPDX-License-Identifier: MIT
+// VisibilityGraph: the free region's boundary as exact nodes and edges, graph construction by
+// the naive test or the rotational sweep, and shortest paths with Boost.Graph.
+#include <cspace/error.hpp>
+#include <cspace/minkowski.hpp>
+#include <cspace/visibility_graph.hpp>
+
+#include "detail/region_impl.hpp"
+#include "detail/text.hpp"
+#include "detail/visibility.hpp"
+
+#include <boost/graph/adjacency_list.hpp>
+#include <boost/graph/astar_search.hpp>
+#include <boost/graph/dijkstra_shortest_paths.hpp>
+
+#include <chrono>
+#include <cmath>
+#include <map>
+#include <mutex>
+
+namespace cspace {
+
+using detail::CPoint;
+using detail::CPolygon;
+namespace vis = detail::vis;
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+using Graph = boost::adjacency_list<boost::vecS, boost::vecS, boost::undirectedS, boost::no_property,
+                                    boost::property<boost::edge_weight_t, double>>;
+
+vis::Node make_node(const CPoint& p) {
+  vis::Node n;
+  n.exact = p;
+  n.x = vis::Interval(CGAL::to_interval(p.x()));
+  n.y = vis::Interval(CGAL::to_interval(p.y()));
+  return n;
+}
+
+Point2 approx(const vis::Node& n) { return {CGAL::to_double(n.exact.x()), CGAL::to_double(n.exact.y())}; }
+
+// The scene with a workspace: its own bounds or enclosures, or else the box around its
+// obstacles, start and goal grown by one unit.
+Scene bounded(const Scene& scene) {
+  if (scene.bounds || !scene.enclosures.empty()) return scene;
+  Scene s = scene;
+  std::vector<ExactPoint2> points;
+  for (const Obstacle& o : scene.obstacles) {
+    points.insert(points.end(), o.shape.outer.vertices.begin(), o.shape.outer.vertices.end());
+  }
+  if (scene.start) points.push_back(scene.start->position);
+  if (scene.goal) points.push_back(scene.goal->position);
+  if (points.empty()) points.push_back({Decimal(0), Decimal(0)});
+  ExactBox2 box{points[0], points[0]};
+  for (const ExactPoint2& p : points) {
+    box.min.x = std::min(box.min.x, p.x);
+    box.min.y = std::min(box.min.y, p.y);
+    box.max.x = std::max(box.max.x, p.x);
+    box.max.y = std::max(box.max.y, p.y);
+  }
+  box.min = {box.min.x - Decimal(1), box.min.y - Decimal(1)};
+  box.max = {box.max.x + Decimal(1), box.max.y + Decimal(1)};
+  s.bounds = box;
+  return s;
+}
+
+struct Found {};
+
+// Stops the search when the goal is settled, and counts settled vertices.
+struct StopAtGoal : boost::default_dijkstra_visitor {
+  std::size_t goal;
+  std::size_t* settled;
+  void examine_vertex(std::size_t v, const Graph&) const {
+    ++*settled;
+    if (v == goal) throw Found{};
+  }
+};
+
+struct StopAtGoalAstar : boost::default_astar_visitor {
+  std::size_t goal;
+  std::size_t* settled;
+  void examine_vertex(std::size_t v, const Graph&) const {
+    ++*settled;
+    if (v == goal) throw Found{};
+  }
+};
+
+class EuclideanToGoal : public boost::astar_heuristic<Graph, double> {
+ public:
+  EuclideanToGoal(const std::vector<Point2>& points, std::size_t goal) : points_(points), goal_(goal) {}
+  double operator()(std::size_t v) const { return (points_[v] - points_[goal_]).norm(); }
+
+ private:
+  const std::vector<Point2>& points_;
+  std::size_t goal_;
+};
+
+}  // namespace
+
+struct VisibilityGraph::Impl {
+  Scene scene;                    // with a workspace
+  bool cspace = false;            // planning among C-obstacles
+  Polygon robot;
+  double theta = 0.0;
+  VisibilityMethod method = VisibilityMethod::sweep;
+  Region free;
+  std::vector<Region> blocked;    // per obstacle: the obstacle, or its C-obstacle
+  std::vector<vis::Node> nodes;   // boundary vertices of `free`
+  std::vector<vis::Edge> boundary;
+  std::vector<int> graph_vertex;  // node -> graph vertex, -1 when not in the graph
+  std::vector<int> graph_node;    // graph vertex -> node
+  std::vector<Point2> points;     // graph vertex positions, then start and goal
+  std::vector<std::pair<std::size_t, std::size_t>> edges;
+  double build_seconds = 0.0, visibility_seconds = 0.0;
+  mutable Graph graph;            // graph vertices, then two slots for start and goal
+  mutable std::mutex query_mutex;
+
+  void extract_boundary();
+  void find_edges();
+  vis::Node locate(const ExactPoint2& p, const char* what) const;
+};
+
+void VisibilityGraph::Impl::extract_boundary() {
+  // One node per distinct point; a point the boundary passes twice (two obstacles meeting at
+  // a vertex) gets two wedges.
+  std::map<CPoint, int, detail::Kernel::Less_xy_2> ids;
+  auto id_of = [&](const CPoint& p) {
+    auto [it, inserted] = ids.emplace(p, static_cast<int>(nodes.size()));
+    if (inserted) nodes.push_back(make_node(p));
+    return it->second;
+  };
+  auto add_ring = [&](const CPolygon& ring) {
+    std::vector<int> r;
+    for (const CPoint& p : ring.container()) r.push_back(id_of(p));
+    const std::size_t m = r.size();
+    for (std::size_t i = 0; i < m; ++i) {
+      const int a = r[i], b = r[(i + 1) % m];
+      const int e = static_cast<int>(boundary.size());
+      boundary.push_back({a, b});
+      nodes[static_cast<std::size_t>(a)].edges.push_back(e);
+      nodes[static_cast<std::size_t>(b)].edges.push_back(e);
+      nodes[static_cast<std::size_t>(b)].wedges.emplace_back(a, r[(i + 2) % m]);
+    }
+  };
+  for (const auto& p : free.impl().polygons) {
+    add_ring(p.outer_boundary());  // counter-clockwise: the region on the left
+    for (auto h = p.holes_begin(); h != p.holes_end(); ++h) add_ring(*h);  // clockwise
+  }
+}
+
+void VisibilityGraph::Impl::find_edges() {
+  const auto t0 = Clock::now();
+  const std::vector<vis::Node> none;
+  const vis::Geometry g(nodes, boundary, none);
+  const vis::Rounding rounding;
+  const int n = g.size();
+  const bool reduced = method == VisibilityMethod::reduced;
+  graph_vertex.assign(static_cast<std::size_t>(n), -1);
+  for (int v = 0; v < n; ++v) {
+    if (!reduced || g.is_convex_corner(v)) {
+      graph_vertex[static_cast<std::size_t>(v)] = static_cast<int>(graph_node.size());
+      graph_node.push_back(v);
+    }
+  }
+  auto keep = [&](int u, int v) { return !reduced || (g.tangent_at(u, v) && g.tangent_at(v, u)); };
+  std::vector<char> visible(static_cast<std::size_t>(n));
+  for (int u : graph_node) {
+    if (method == VisibilityMethod::naive) {
+      for (int v : graph_node) {
+        if (v > u && visible_naive(g, u, v)) edges.emplace_back(graph_vertex[static_cast<std::size_t>(u)], graph_vertex[static_cast<std::size_t>(v)]);
+      }
+      continue;
+    }
+    vis::sweep_visibility(g, u, vis::edges_through(g, u), visible);
+    for (int v : graph_node) {
+      if (v > u && visible[static_cast<std::size_t>(v)] && keep(u, v)) {
+        edges.emplace_back(graph_vertex[static_cast<std::size_t>(u)], graph_vertex[static_cast<std::size_t>(v)]);
+      }
+    }
+  }
+  std::sort(edges.begin(), edges.end());
+  visibility_seconds = seconds_since(t0);
+}
+
+vis::Node VisibilityGraph::Impl::locate(const ExactPoint2& p, const char* what) const {
+  const CPoint q = detail::to_cgal(p);
+  const std::string name = std::string(what) + " (" + p.x.to_string() + ", " + p.y.to_string() + ")";
+  vis::Node node = make_node(q);
+  bool inside = false;
+  for (const auto& poly : free.impl().polygons) {
+    const CGAL::Bounded_side outer = poly.outer_boundary().bounded_side(q);
+    if (outer == CGAL::ON_UNBOUNDED_SIDE) continue;
+    bool in_hole = false;
+    for (auto h = poly.holes_begin(); h != poly.holes_end() && !in_hole; ++h) {
+      in_hole = h->bounded_side(q) == CGAL::ON_BOUNDED_SIDE;
+    }
+    if (!in_hole) inside = true;
+  }
+  if (!inside) {
+    for (std::size_t i = 0; i < blocked.size(); ++i) {
+      for (const auto& poly : blocked[i].impl().polygons) {
+        bool in = poly.outer_boundary().bounded_side(q) == CGAL::ON_BOUNDED_SIDE;
+        for (auto h = poly.holes_begin(); h != poly.holes_end() && in; ++h) {
+          in = h->bounded_side(q) == CGAL::ON_UNBOUNDED_SIDE;
+        }
+        if (!in) continue;
+        if (cspace) {
+          throw InvalidArgument(name + " is inside the C-obstacle of " + detail::quoted(scene.obstacles[i].name) +
+                                ": the robot there would overlap the obstacle");
+        }
+        throw InvalidArgument(name + " is inside obstacle " + detail::quoted(scene.obstacles[i].name));
+      }
+    }
+    throw InvalidArgument(name + (cspace ? " puts the robot outside the free space (beyond the bounds)"
+                                         : " is outside the free region (beyond the bounds or enclosures)"));
+  }
+  // On the boundary: copy the wedges of a vertex, or make the straight wedge of an edge.
+  for (const vis::Node& v : nodes) {
+    if (v.exact == q) {
+      node.wedges = v.wedges;
+      return node;
+    }
+  }
+  for (const vis::Edge& e : boundary) {
+    const CPoint& a = nodes[static_cast<std::size_t>(e.a)].exact;
+    const CPoint& b = nodes[static_cast<std::size_t>(e.b)].exact;
+    if (CGAL::collinear(a, q, b) && CGAL::collinear_are_strictly_ordered_along_line(a, q, b)) {
+      node.wedges.emplace_back(e.a, e.b);
+    }
+  }
+  return node;
+}
+
+VisibilityGraph::VisibilityGraph(const Scene& scene_in, const VisibilityOptions& options)
+    : impl_(std::make_unique<Impl>()) {
+  const auto t0 = Clock::now();
+  Impl& m = *impl_;
+  m.scene = bounded(scene_in);
+  m.method = options.method;
+  m.cspace = options.robot && !options.robot->vertices.empty();
+  if (m.cspace) m.robot = *options.robot;
+  m.theta = options.theta_degrees;
+  for (const Obstacle& o : m.scene.obstacles) {
+    m.blocked.push_back(m.cspace ? cobstacle(o.shape, m.robot, m.theta) : Region(o.shape));
+  }
+  m.free = free_space(m.scene, m.robot, m.theta);
+  m.extract_boundary();
+  m.find_edges();
+  for (int v : m.graph_node) m.points.push_back(approx(m.nodes[static_cast<std::size_t>(v)]));
+  const std::size_t n = m.graph_node.size();
+  m.graph = Graph(n + 2);
+  for (const auto& [u, v] : m.edges) boost::add_edge(u, v, (m.points[u] - m.points[v]).norm(), m.graph);
+  m.points.resize(n + 2);
+  m.build_seconds = seconds_since(t0);
+}
+
+VisibilityGraph::~VisibilityGraph() = default;
+VisibilityGraph::VisibilityGraph(VisibilityGraph&&) noexcept = default;
+VisibilityGraph& VisibilityGraph::operator=(VisibilityGraph&&) noexcept = default;
+
+std::size_t VisibilityGraph::vertex_count() const { return impl_->graph_node.size(); }
+std::size_t VisibilityGraph::edge_count() const { return impl_->edges.size(); }
+const std::vector<Point2>& VisibilityGraph::vertices() const {
+  static thread_local std::vector<Point2> view;
+  view.assign(impl_->points.begin(), impl_->points.begin() + static_cast<std::ptrdiff_t>(impl_->graph_node.size()));
+  return view;
+}
+const std::vector<std::pair<std::size_t, std::size_t>>& VisibilityGraph::edges() const { return impl_->edges; }
+const Region& VisibilityGraph::free_region() const { return impl_->free; }
+double VisibilityGraph::build_seconds() const { return impl_->build_seconds; }
+double VisibilityGraph::visibility_seconds() const { return impl_->visibility_seconds; }
+
+ShortestPath VisibilityGraph::shortest_path(const ExactPoint2& start, const ExactPoint2& goal,
+                                            SearchAlgorithm search) const {
+  const Impl& m = *impl_;
+  ShortestPath result;
+  const auto t0 = Clock::now();
+  std::vector<vis::Node> extra{m.locate(start, "start"), m.locate(goal, "goal")};
+  const std::size_t n = m.graph_node.size();
+  const int s_node = static_cast<int>(m.nodes.size());
+  const int g_node = s_node + 1;
+  if (start == goal) {
+    result.status = PathStatus::found;
+    result.points = {start.approx(), goal.approx()};
+    return result;
+  }
+
+  std::lock_guard<std::mutex> lock(m.query_mutex);
+  const std::size_t s = n, t = n + 1;
+  boost::clear_vertex(s, m.graph);
+  boost::clear_vertex(t, m.graph);
+  std::vector<Point2>& points = const_cast<std::vector<Point2>&>(m.points);
+  points[s] = start.approx();
+  points[t] = goal.approx();
+  {
+    const vis::Geometry g(m.nodes, m.boundary, extra);
+    const vis::Rounding rounding;
+    std::vector<char> visible(static_cast<std::size_t>(g.size()));
+    const bool reduced = m.method == VisibilityMethod::reduced;
+    for (const auto& [from, slot] : {std::pair{s_node, s}, std::pair{g_node, t}}) {
+      vis::sweep_visibility(g, from, vis::edges_through(g, from), visible);
+      for (std::size_t k = 0; k < n; ++k) {
+        const int v = m.graph_node[k];
+        if (!visible[static_cast<std::size_t>(v)] || (reduced && !g.tangent_at(v, from))) continue;
+        boost::add_edge(slot, k, (points[slot] - points[k]).norm(), m.graph);
+        ++result.query_edges;
+      }
+      if (from == s_node && visible[static_cast<std::size_t>(g_node)]) {
+        boost::add_edge(s, t, (points[s] - points[t]).norm(), m.graph);
+        ++result.query_edges;
+      }
+    }
+  }
+  result.connect_seconds = seconds_since(t0);
+
+  const auto t1 = Clock::now();
+  const std::size_t total = n + 2;
+  std::vector<std::size_t> predecessor(total);
+  std::vector<double> distance(total, std::numeric_limits<double>::infinity());
+  const auto index = boost::get(boost::vertex_index, m.graph);
+  const auto pred_map = boost::make_iterator_property_map(predecessor.begin(), index);
+  const auto dist_map = boost::make_iterator_property_map(distance.begin(), index);
+  bool reached = false;
+  try {
+    if (search == SearchAlgorithm::dijkstra) {
+      StopAtGoal visitor;
+      visitor.goal = t;
+      visitor.settled = &result.settled;
+      boost::dijkstra_shortest_paths(m.graph, s, boost::predecessor_map(pred_map).distance_map(dist_map).visitor(visitor));
+    } else {
+      StopAtGoalAstar visitor;
+      visitor.goal = t;
+      visitor.settled = &result.settled;
+      std::vector<double> cost(total, std::numeric_limits<double>::infinity());
+      boost::astar_search(m.graph, s, EuclideanToGoal(points, t),
+                          boost::predecessor_map(pred_map).distance_map(dist_map).visitor(visitor).rank_map(
+                              boost::make_iterator_property_map(cost.begin(), index)));
+    }
+  } catch (const Found&) {
+    reached = true;
+  }
+  result.search_seconds = seconds_since(t1);
+  if (!reached) return result;
+  result.status = PathStatus::found;
+  result.length = distance[t];
+  for (std::size_t v = t;; v = predecessor[v]) {
+    result.points.push_back(points[v]);
+    if (v == s) break;
+  }
+  std::reverse(result.points.begin(), result.points.end());
+  return result;
+}
+
+}  // namespace cspace

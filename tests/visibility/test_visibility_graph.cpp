@@ -1,0 +1,239 @@
+// SPDX-License-Identifier: MIT
+#include <cspace/error.hpp>
+#include <cspace/scene_io.hpp>
+#include <cspace/visibility_graph.hpp>
+
+#include "cspace/random_polygons.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace cspace {
+namespace {
+
+const std::string kData = CSPACE_DATA_DIR;
+
+ExactPoint2 pt(const char* x, const char* y) { return {Decimal::parse(x), Decimal::parse(y)}; }
+
+double length_of(const Scene& s, VisibilityMethod method = VisibilityMethod::sweep,
+                 SearchAlgorithm search = SearchAlgorithm::astar) {
+  const VisibilityGraph g(s, {method, {}, 0.0});
+  const ShortestPath p = g.shortest_path(s.start->position, s.goal->position, search);
+  return p.status == PathStatus::found ? p.length : -1.0;
+}
+
+TEST(VisibilityGraph, WriteUpEnvironmentsHaveTheirHandDerivedLengths) {
+  // Environment 1: around A's lower-right corner (4,3) and B's upper-left corner (6,7):
+  // (1,1)-(4,3)-(6,7)-(9,9) = sqrt(13) + sqrt(20) + sqrt(13).
+  const Scene env1 = read_scene_file(kData + "/env1.scene");
+  EXPECT_NEAR(length_of(env1), 2 * std::sqrt(13.0) + std::sqrt(20.0), 1e-12);
+  // Environment 2: (1,1)-(3,2)-(8,5)-(9,9) = sqrt(5) + sqrt(34) + sqrt(17).
+  const Scene env2 = read_scene_file(kData + "/env2.scene");
+  EXPECT_NEAR(length_of(env2), std::sqrt(5.0) + std::sqrt(34.0) + std::sqrt(17.0), 1e-12);
+  for (const Scene* s : {&env1, &env2}) {
+    for (auto m : {VisibilityMethod::naive, VisibilityMethod::reduced}) {
+      for (auto a : {SearchAlgorithm::dijkstra, SearchAlgorithm::astar}) {
+        EXPECT_NEAR(length_of(*s, m, a), length_of(*s), 1e-12);
+      }
+    }
+  }
+}
+
+TEST(VisibilityGraph, HandComputedDegenerateCases) {
+  // Around a square: over its top edge, sqrt(5) + 2 + sqrt(5).
+  EXPECT_NEAR(length_of(parse_scene("bounds 0 0 10 10\nrect A 4 4 2 2\nstart 2 5\ngoal 8 5\n")),
+              2 + 2 * std::sqrt(5.0), 1e-12);
+  // Through the point where two squares meet at a corner: straight, 2 sqrt(2).
+  EXPECT_NEAR(length_of(parse_scene("bounds -3 -3 5 5\nrect A 0 0 1 1\nrect B 1 1 1 1\nstart 0 2\ngoal 2 0\n")),
+              2 * std::sqrt(2.0), 1e-12);
+  // Along a shared edge: blocked (the union has no edge there), around: sqrt(2) + 1 + sqrt(2).
+  EXPECT_NEAR(length_of(parse_scene("bounds -3 -3 5 5\nrect A 0 0 1 1\nrect B 1 0 1 1\nstart 1 -1\ngoal 1 2\n")),
+              1 + 2 * std::sqrt(2.0), 1e-12);
+  // Start on an edge: straight out (2), or around the square (1 + 2 + sqrt(5)).
+  EXPECT_NEAR(length_of(parse_scene("bounds -5 -5 5 5\nrect A 0 0 2 2\nstart 2 1\ngoal 4 1\n")), 2.0, 1e-12);
+  EXPECT_NEAR(length_of(parse_scene("bounds -5 -5 5 5\nrect A 0 0 2 2\nstart 2 1\ngoal -2 1\n")),
+              3 + std::sqrt(5.0), 1e-12);
+  // Along an obstacle's edge from one corner to the next: allowed, length 2.
+  EXPECT_NEAR(length_of(parse_scene("bounds -5 -5 5 5\nrect A 0 0 2 2\nstart 0 0\ngoal 2 0\n")), 2.0, 1e-12);
+  // Collinear corners: a row of squares; the path runs along their tops.
+  EXPECT_NEAR(length_of(parse_scene("bounds -5 -5 12 5\nrect A 0 0 1 1\nrect B 2 0 1 1\nrect C 4 0 1 1\n"
+                                    "start -1 1\ngoal 6 1\n")),
+              7.0, 1e-12);
+  // Along the bounds: start and goal on the boundary of the workspace.
+  EXPECT_NEAR(length_of(parse_scene("bounds 0 0 4 4\nrect A 1 0 2 3\nstart 0 0\ngoal 4 0\n")),
+              2 * std::sqrt(1 + 9.0) + 2, 1e-12);
+}
+
+TEST(VisibilityGraph, GoalInsideAClosedRingIsUnreachable) {
+  for (const char* text : {"bounds -2 -2 8 8\nobstacle ring 0 0 6 0 6 6 0 6\nhole ring 2 2 4 2 4 4 2 4\n"
+                           "start -1 -1\ngoal 3 3\n",
+                           // Four walls meeting at their ends: a ring only after the union.
+                           "bounds -2 -2 8 8\nrect s 0 0 6 1\nrect e 5 1 1 5\nrect n 0 5 5 1\nrect w 0 1 1 4\n"
+                           "start -1 -1\ngoal 3 3\n"}) {
+    const Scene s = parse_scene(text);
+    for (auto m : {VisibilityMethod::naive, VisibilityMethod::sweep, VisibilityMethod::reduced}) {
+      const VisibilityGraph g(s, {m, {}, 0.0});
+      for (auto a : {SearchAlgorithm::dijkstra, SearchAlgorithm::astar}) {
+        const ShortestPath p = g.shortest_path(s.start->position, s.goal->position, a);
+        EXPECT_EQ(p.status, PathStatus::no_path);
+        EXPECT_TRUE(p.points.empty());
+      }
+    }
+  }
+}
+
+TEST(VisibilityGraph, PointsOutsideTheFreeRegionAreNamedErrors) {
+  const Scene s = parse_scene("bounds 0 0 10 10\nrect A 4 4 2 2\n");
+  const VisibilityGraph g(s);
+  try {
+    g.shortest_path(pt("5", "5"), pt("1", "1"));
+    FAIL();
+  } catch (const InvalidArgument& e) {
+    EXPECT_EQ(std::string(e.what()), "start (5, 5) is inside obstacle 'A'");
+  }
+  try {
+    g.shortest_path(pt("1", "1"), pt("11", "1"));
+    FAIL();
+  } catch (const InvalidArgument& e) {
+    EXPECT_NE(std::string(e.what()).find("goal (11, 1) is outside the free region"), std::string::npos);
+  }
+  EXPECT_NO_THROW(g.shortest_path(pt("4", "5"), pt("10", "10")));  // boundary points are fine
+}
+
+TEST(VisibilityGraph, CSpaceModePlansForTheRobotsReferencePoint) {
+  const Polygon box = read_scene_file(kData + "/robots/box.scene").robot->shape;
+  const Scene s = parse_scene("bounds 0 0 10 10\nrect A 4 4 2 2\nstart 2 5\ngoal 8 5\n");
+  // Q_A = [3.5, 6.5] x [3.75, 6.25]: over its top, 2 sqrt(1.5² + 1.25²) + 3.
+  const VisibilityGraph g(s, {VisibilityMethod::sweep, box, 0.0});
+  const ShortestPath p = g.shortest_path(s.start->position, s.goal->position);
+  ASSERT_EQ(p.status, PathStatus::found);
+  EXPECT_NEAR(p.length, 3 + 2 * std::sqrt(1.5 * 1.5 + 1.25 * 1.25), 1e-12);
+  // The narrow gap is closed for the box: its path goes around both walls, longer than the
+  // point robot's path through the gap.
+  const Scene gap = read_scene_file(kData + "/narrow-gap.scene");
+  const double point = length_of(gap);
+  const VisibilityGraph cg(gap, {VisibilityMethod::reduced, gap.robot->shape, 0.0});
+  const ShortestPath around = cg.shortest_path(gap.start->position, gap.goal->position);
+  ASSERT_EQ(around.status, PathStatus::found);
+  EXPECT_GT(around.length, point + 1.0);
+  for (const Point2& q : around.points) EXPECT_FALSE(q.x() > 3.9 && q.x() < 4.4 && q.y() > 2 && q.y() < 8);
+  try {
+    cg.shortest_path(pt("1.6", "5"), gap.goal->position);  // the box would overlap 'left'
+    FAIL();
+  } catch (const InvalidArgument& e) {
+    EXPECT_NE(std::string(e.what()).find("inside the C-obstacle of 'left'"), std::string::npos) << e.what();
+  }
+}
+
+// Random scenes with degeneracies: polygons on a coarse grid (collinear vertex runs), grids of
+// squares, squares sharing vertices and edges, touching obstacles.
+Scene random_scene(std::mt19937_64& rng, int kind) {
+  Scene s;
+  s.bounds = ExactBox2{pt("0", "0"), pt("12", "12")};
+  std::uniform_int_distribution<int> cell(1, 9);
+  auto add = [&](Polygon p) { s.obstacles.push_back({"O" + std::to_string(s.obstacles.size()), {std::move(p), {}}}); };
+  auto square = [&](int x, int y, int w, int h) {
+    add(make_rectangle(Decimal(x), Decimal(y), Decimal(w), Decimal(h)));
+  };
+  switch (kind % 4) {
+    case 0: {  // star polygons snapped to a half-unit grid
+      const int count = 1 + kind % 3;
+      for (int i = 0; i < count; ++i) {
+        std::uniform_real_distribution<double> c(3.0, 9.0);
+        Polygon p = test::random_star(rng, c(rng), c(rng), 4 + kind % 5, 0.8, 2.5);
+        bool ok = true;
+        for (auto& v : p.vertices) {
+          v.x = test::decimal(std::round(v.x.to_double() * 2) / 2, 1);
+          v.y = test::decimal(std::round(v.y.to_double() * 2) / 2, 1);
+        }
+        ok = !find_defect(p);
+        if (ok) add(p);
+      }
+      break;
+    }
+    case 1:  // a grid of unit squares with unit gaps: long collinear runs
+      for (int x = 1; x < 11; x += 2) {
+        for (int y = 1; y < 11; y += 2) {
+          if ((x + y + kind) % 3 != 0) square(x, y, 1, 1);
+        }
+      }
+      break;
+    case 2:  // squares sharing corners and edges, merged by the union
+      for (int i = 0; i < 6; ++i) {
+        const int x = cell(rng), y = cell(rng);
+        square(x, y, 1, 1);
+        if (i % 2 == 0) square(x + 1, y + 1, 1, 1);  // shares a corner
+        else square(x + 1, y, 1, 2);                 // shares an edge
+      }
+      break;
+    default: {  // overlapping and touching rectangles of random sizes
+      std::uniform_int_distribution<int> size(1, 3);
+      for (int i = 0; i < 5; ++i) square(cell(rng), cell(rng), size(rng), size(rng));
+      break;
+    }
+  }
+  return s;
+}
+
+TEST(VisibilityGraph, SweepAndNaiveGiveIdenticalEdgesOnRandomDegenerateScenes) {
+  std::mt19937_64 rng(42);
+  std::size_t edges = 0, pinches = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    const Scene s = random_scene(rng, trial);
+    const VisibilityGraph naive(s, {VisibilityMethod::naive, {}, 0.0});
+    const VisibilityGraph sweep(s, {VisibilityMethod::sweep, {}, 0.0});
+    ASSERT_EQ(naive.vertex_count(), sweep.vertex_count()) << trial;
+    EXPECT_EQ(naive.edges(), sweep.edges()) << trial << "\n" << format_scene(s);
+    edges += sweep.edge_count();
+    // Edge midpoints lie in the closed free region: no edge cuts through an obstacle (every
+    // 7th edge, as each probe is a Boolean operation).
+    const Region& free = sweep.free_region();
+    for (std::size_t k = trial % 7; k < sweep.edges().size(); k += 7) {
+      const auto& [u, v] = sweep.edges()[k];
+      const Point2 mid = (sweep.vertices()[u] + sweep.vertices()[v]) / 2;
+      const Decimal x = Decimal::from_double(mid.x()), y = Decimal::from_double(mid.y());
+      const Decimal e = Decimal::parse("1e-9");
+      const Region probe = Region::box({{x - e, y - e}, {x + e, y + e}});
+      EXPECT_GT(probe.intersected(free).area(), 0.0) << trial;
+    }
+    pinches += trial % 4 == 2;
+  }
+  EXPECT_GT(edges, 10000u);
+  EXPECT_GT(pinches, 50u);
+}
+
+TEST(VisibilityGraph, ReducedAndFullGraphsGiveTheSameShortestPaths) {
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> where(0.0, 12.0);
+  int found = 0;
+  for (int trial = 0; trial < 120; ++trial) {
+    const Scene s = random_scene(rng, trial);
+    const VisibilityGraph full(s, {VisibilityMethod::sweep, {}, 0.0});
+    const VisibilityGraph reduced(s, {VisibilityMethod::reduced, {}, 0.0});
+    EXPECT_LE(reduced.edge_count(), full.edge_count());
+    for (int q = 0; q < 5; ++q) {
+      const ExactPoint2 a{test::decimal(where(rng), 1), test::decimal(where(rng), 1)};
+      const ExactPoint2 b{test::decimal(where(rng), 1), test::decimal(where(rng), 1)};
+      ShortestPath pf;
+      try {
+        pf = full.shortest_path(a, b, SearchAlgorithm::dijkstra);
+      } catch (const InvalidArgument&) {
+        continue;  // a random point in an obstacle
+      }
+      const ShortestPath pa = full.shortest_path(a, b, SearchAlgorithm::astar);
+      const ShortestPath pr = reduced.shortest_path(a, b, SearchAlgorithm::astar);
+      ASSERT_EQ(pf.status, pa.status);
+      ASSERT_EQ(pf.status, pr.status) << trial;
+      if (pf.status != PathStatus::found) continue;
+      ++found;
+      EXPECT_NEAR(pf.length, pa.length, 1e-9) << trial;
+      EXPECT_NEAR(pf.length, pr.length, 1e-9) << trial << "\n" << format_scene(s);
+      EXPECT_LE(pa.settled, pf.settled);
+    }
+  }
+  EXPECT_GT(found, 200);
+}
+
+}  // namespace
+}  // namespace cspace
