@@ -11,4 +11,8 @@ add_executable(cspace-overlap cspace-overlap/main.cpp)
 target_link_libraries(cspace-overlap PRIVATE cspace::cspace CLI11::CLI11 nlohmann_json::nlohmann_json)
 cspace_set_warnings(cspace-overlap)
 
-install(TARGETS cspace-convert cspace-overlap RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+add_executable(visgraph visgraph/main.cpp)
+target_link_libraries(visgraph PRIVATE cspace::cspace CLI11::CLI11 nlohmann_json::nlohmann_json)
+cspace_set_warnings(visgraph)
+
+install(TARGETS cspace-convert cspace-overlap visgraph RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -6,3 +6,8 @@ add_executable(bench_overlap bench_overlap.cpp)
 target_link_libraries(bench_overlap PRIVATE cspace::cspace benchmark::benchmark)
 target_include_directories(bench_overlap PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 cspace_set_warnings(bench_overlap)
+
+add_executable(bench_visibility bench_visibility.cpp)
+target_link_libraries(bench_visibility PRIVATE cspace::cspace benchmark::benchmark)
+target_include_directories(bench_visibility PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+cspace_set_warnings(bench_visibility)

@@ -3,6 +3,7 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(CGAL REQUIRED)
 find_package(Boost 1.74 REQUIRED)
 find_package(PkgConfig REQUIRED)
+find_package(Threads REQUIRED)
 pkg_check_modules(GMPXX REQUIRED IMPORTED_TARGET gmpxx)
 
 add_library(cspace SHARED
@@ -52,7 +53,7 @@ target_include_directories(cspace
     ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(cspace
   PUBLIC Eigen3::Eigen
-  PRIVATE CGAL::CGAL Boost::headers PkgConfig::GMPXX)
+  PRIVATE CGAL::CGAL Boost::headers PkgConfig::GMPXX Threads::Threads)
 target_compile_definitions(cspace PRIVATE CSPACE_VERSION_STRING="${PROJECT_VERSION}")
 cspace_set_warnings(cspace)
 

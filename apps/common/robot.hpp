@@ -25,6 +25,25 @@ inline CLI::Validator positive_decimal() {
       "POSITIVE");
 }
 
+/// A CLI11 validator: the text is a decimal number (read exactly later).
+inline CLI::Validator decimal_number() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        try {
+          Decimal::parse(text);
+          return {};
+        } catch (const InvalidArgument& e) {
+          return e.what();
+        }
+      },
+      "DECIMAL");
+}
+
+/// The point of a two-value option such as --start X Y (validated by decimal_number()).
+inline ExactPoint2 point_option(const std::vector<std::string>& xy) {
+  return {Decimal::parse(xy.at(0)), Decimal::parse(xy.at(1))};
+}
+
 /// Adds --robot FILE and --robot-rect W H (mutually exclusive) to `app`.
 inline void add_robot_options(CLI::App& app, std::string& robot_file, std::vector<std::string>& robot_rect) {
   auto* file = app.add_option("--robot", robot_file,

@@ -1,30 +1,30 @@
 // SPDX-License-Identifier: MIT
 // Private: the exact geometry of visibility (points, boundary edges, wedges), the naive
-// visibility test and Lee's rotational sweep. Predicates run on interval arithmetic and fall
-// back to CGAL's exact kernel when the interval cannot decide, so every decision is exact.
+// visibility test and Lee's rotational sweep. Predicates first evaluate in doubles with a
+// rigorous error bound and fall back to exact rational arithmetic (GMP) when the bound cannot
+// decide, so every decision is exact; the data is read-only, so sweeps may run in parallel.
 #pragma once
 
 #include "detail/cgal.hpp"
 
-#include <CGAL/Interval_nt.h>
+#include <gmpxx.h>
 
 #include <vector>
 
 namespace cspace::detail::vis {
 
-using Interval = CGAL::Interval_nt<false>;  // needs FPU rounding towards +inf: see Rounding
-
-/// Sets the FPU rounding mode the interval predicates need, for the guard's lifetime.
-using Rounding = CGAL::Protect_FPU_rounding<true>;
-
 /// A point of the free region's boundary, or a query point.
 struct Node {
   CPoint exact;
-  Interval x, y;
+  mpq_class qx, qy;  // the exact coordinates
+  double x, y;       // nearest doubles
+  double err;        // |exact - double| <= err in each coordinate
   /// One (prev, next) pair of node ids per time the boundary passes through this point, with
   /// the free region on the left of prev -> this -> next. Empty for points in the interior;
   /// a query point inside an edge (a, b) has the one wedge (a, b).
   std::vector<std::pair<int, int>> wedges;
+  /// Per wedge: the turn prev -> this -> next (+1: convex obstacle corner, -1: reflex, 0: straight).
+  std::vector<signed char> turns;
   /// Boundary edges with this point as an endpoint.
   std::vector<int> edges;
 };
@@ -37,18 +37,26 @@ struct Edge {
 /// Node ids 0..base.size()-1 are boundary vertices; ids from base.size() on are query points.
 class Geometry {
  public:
-  Geometry(const std::vector<Node>& base, const std::vector<Edge>& edges, const std::vector<Node>& extra)
-      : base_(base), edges_(edges), extra_(extra) {}
+  Geometry(const std::vector<Node>& base, const std::vector<Edge>& edges, const std::vector<Node>& extra);
 
   int size() const { return static_cast<int>(base_.size() + extra_.size()); }
   int base_size() const { return static_cast<int>(base_.size()); }
   const Node& node(int i) const {
-    return i < base_size() ? base_[static_cast<std::size_t>(i)] : extra_[static_cast<std::size_t>(i - base_size())];
+    return i < base_count_ ? base_data_[i] : extra_data_[i - base_count_];
   }
   const std::vector<Edge>& edges() const { return edges_; }
 
   /// Sign of the turn i -> j -> k: +1 left, -1 right, 0 collinear (exact).
-  int orientation(int i, int j, int k) const;
+  int orientation(int i, int j, int k) const {
+    if (i == j || j == k || i == k) return 0;  // shared endpoints are common: no arithmetic
+    const Node& a = node(i);
+    const Node& b = node(j);
+    const Node& c = node(k);
+    const double d = (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
+    if (d > orientation_bound_) return 1;
+    if (d < -orientation_bound_) return -1;
+    return exact_orientation(a, b, c);
+  }
   /// Sign of the lexicographic (x, then y) comparison of two points (exact).
   int compare_xy(int i, int j) const;
   /// True when v lies strictly between p and q on the segment pq.
@@ -63,18 +71,31 @@ class Geometry {
   bool tangent_at(int v, int u) const;
 
  private:
+  static int exact_orientation(const Node& a, const Node& b, const Node& c);
+
   const std::vector<Node>& base_;
   const std::vector<Edge>& edges_;
   const std::vector<Node>& extra_;
+  const Node* base_data_;
+  const Node* extra_data_;
+  int base_count_;
+  double orientation_bound_;  // |double determinant - exact| is below this for any three nodes
+  double coordinate_bound_;   // |double coordinate - exact| is below this for any node
 };
+
+/// Fills every node's `turns` from its wedges (call once the nodes are complete).
+void compute_turns(std::vector<Node>& nodes, const std::vector<Node>& all_nodes_for_lookup);
 
 /// Does segment p-q stay in the closed free region? O(n): the test oracle.
 bool visible_naive(const Geometry& g, int p, int q);
 
 /// Lee's rotational sweep around p: sets visible[w] for every node w != p, in
 /// O(n log n). `excluded[e]` marks the boundary edges that pass through p (they are accounted
-/// for by p's wedges). `visible` must have g.size() entries.
-void sweep_visibility(const Geometry& g, int p, const std::vector<char>& excluded, std::vector<char>& visible);
+/// for by p's wedges). `visible` must have g.size() entries. Only the free directions at p are
+/// swept; with `tangent_only` at a convex corner, only directions along which the line is
+/// tangent to that corner (others are left not visible).
+void sweep_visibility(const Geometry& g, int p, const std::vector<char>& excluded, std::vector<char>& visible,
+                      bool tangent_only = false);
 
 /// The edges to exclude for a source at node p: edges with an endpoint at p's position or
 /// containing p.

@@ -3,32 +3,51 @@
 #include "detail/visibility.hpp"
 
 #include <algorithm>
-#include <numeric>
-#include <set>
+#include <cmath>
 
 namespace cspace::detail::vis {
 namespace {
 
-int sign_of(CGAL::Sign s) { return s == CGAL::POSITIVE ? 1 : (s == CGAL::NEGATIVE ? -1 : 0); }
+constexpr double kU = 1.1102230246251565e-16;  // unit roundoff, 2^-53
+
+int sign(const mpq_class& q) { return sgn(q); }
 
 }  // namespace
 
-int Geometry::orientation(int i, int j, int k) const {
-  const Node& a = node(i);
-  const Node& b = node(j);
-  const Node& c = node(k);
-  const Interval d = (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
-  if (d.inf() > 0) return 1;
-  if (d.sup() < 0) return -1;
-  return sign_of(CGAL::orientation(a.exact, b.exact, c.exact));
+Geometry::Geometry(const std::vector<Node>& base, const std::vector<Edge>& edges, const std::vector<Node>& extra)
+    : base_(base), edges_(edges), extra_(extra), base_data_(base.data()), extra_data_(extra.data()),
+      base_count_(static_cast<int>(base.size())) {
+  // A static filter: with every |coordinate| <= m and every coordinate error <= err, each
+  // difference is within e = 2 err + 4 u m of its exact value and at most 2 m + e in size, so
+  // the determinant is within 4 e (2 m + e) + 8 u (2 m + e)² of the exact one.
+  double m = 0, err = 0;
+  for (const auto* nodes : {&base, &extra}) {
+    for (const Node& n : *nodes) {
+      m = std::max({m, std::fabs(n.x), std::fabs(n.y)});
+      err = std::max(err, n.err);
+    }
+  }
+  const double e = 2 * err + 4 * kU * m;
+  const double d = 2 * m + e;
+  orientation_bound_ = 2 * (4 * e * d + 8 * kU * d * d);  // twice, for safety
+  coordinate_bound_ = 2 * err;
+}
+
+int Geometry::exact_orientation(const Node& a, const Node& b, const Node& c) {
+  const mpq_class exact = (b.qx - a.qx) * (c.qy - a.qy) - (b.qy - a.qy) * (c.qx - a.qx);
+  return sign(exact);
 }
 
 int Geometry::compare_xy(int i, int j) const {
+  if (i == j) return 0;
   const Node& a = node(i);
   const Node& b = node(j);
-  if (a.x.sup() < b.x.inf()) return -1;
-  if (a.x.inf() > b.x.sup()) return 1;
-  return sign_of(CGAL::compare_xy(a.exact, b.exact));
+  if (a.x + coordinate_bound_ < b.x) return -1;
+  if (a.x > b.x + coordinate_bound_) return 1;
+  const int cx = cmp(a.qx, b.qx);
+  if (cx != 0) return cx < 0 ? -1 : 1;
+  const int cy = cmp(a.qy, b.qy);
+  return cy < 0 ? -1 : (cy > 0 ? 1 : 0);
 }
 
 bool Geometry::strictly_between(int p, int v, int q) const {
@@ -38,9 +57,11 @@ bool Geometry::strictly_between(int p, int v, int q) const {
 }
 
 bool Geometry::enters_exterior(int v, int toward) const {
-  for (const auto& [prev, next] : node(v).wedges) {
+  const Node& node_v = node(v);
+  for (std::size_t i = 0; i < node_v.wedges.size(); ++i) {
+    const auto [prev, next] = node_v.wedges[i];
     // The exterior wedge at v runs counter-clockwise from A = prev - v to B = next - v.
-    const int ab = orientation(v, prev, next);
+    const int ab = node_v.turns.size() == node_v.wedges.size() ? node_v.turns[i] : orientation(v, prev, next);
     const int ad = orientation(v, prev, toward);
     const int db = orientation(v, toward, next);
     const bool inside = ab > 0 ? (ad > 0 && db > 0)                   // convex exterior corner
@@ -49,6 +70,18 @@ bool Geometry::enters_exterior(int v, int toward) const {
     if (inside) return true;
   }
   return false;
+}
+
+void compute_turns(std::vector<Node>& nodes, const std::vector<Node>& lookup) {
+  const std::vector<Node> none;
+  const std::vector<Edge> no_edges;
+  const Geometry g(lookup, no_edges, none);
+  for (std::size_t v = 0; v < nodes.size(); ++v) {
+    nodes[v].turns.clear();
+    for (const auto& [prev, next] : nodes[v].wedges) {
+      nodes[v].turns.push_back(static_cast<signed char>(g.orientation(static_cast<int>(v), prev, next)));
+    }
+  }
 }
 
 bool Geometry::is_convex_corner(int v) const {
@@ -92,6 +125,12 @@ bool visible_naive(const Geometry& g, int p, int q) {
 
 std::vector<char> edges_through(const Geometry& g, int p) {
   std::vector<char> excluded(g.edges().size(), 0);
+  if (p < g.base_size()) {
+    // A boundary vertex: the region's boundary has no vertex inside another edge (the
+    // arrangement behind the union splits edges at every vertex), so only its own edges.
+    for (int e : g.node(p).edges) excluded[static_cast<std::size_t>(e)] = 1;
+    return excluded;
+  }
   for (std::size_t i = 0; i < g.edges().size(); ++i) {
     const Edge& e = g.edges()[i];
     excluded[i] = g.compare_xy(e.a, p) == 0 || g.compare_xy(e.b, p) == 0 || g.strictly_between(e.a, p, e.b);
@@ -99,119 +138,244 @@ std::vector<char> edges_through(const Geometry& g, int p) {
   return excluded;
 }
 
-void sweep_visibility(const Geometry& g, int p, const std::vector<char>& excluded, std::vector<char>& visible) {
-  const int n = g.size();
-  // Targets: every other point, sorted counter-clockwise by angle from the +x direction,
-  // nearer first on a common ray.
-  std::vector<int> order;
-  std::vector<char> upper(static_cast<std::size_t>(n), 0);
-  order.reserve(static_cast<std::size_t>(n));
-  for (int w = 0; w < n; ++w) {
-    if (g.compare_xy(w, p) == 0) {
-      visible[static_cast<std::size_t>(w)] = w != p;  // the same point sees itself
-      continue;
+namespace {
+
+// A direction at the source p: towards `node` (sign +1) or away from it (sign -1).
+struct Direction {
+  int node;
+  int sign;
+};
+
+// One sweep over the closed arc from `from` counter-clockwise to `to` (the whole circle when
+// `full`), deciding visibility for the targets in it.
+class ArcSweep {
+ public:
+  ArcSweep(const Geometry& g, int p, const std::vector<char>& excluded, std::vector<char>& visible,
+           const std::vector<int>& targets)
+      : g_(g), p_(p), excluded_(excluded), visible_(visible), targets_(targets),
+        side_of_p_(g.edges().size(), 2), is_active_(g.edges().size(), 0) {}
+
+  void run(Direction from, Direction to, bool full) {
+    from_ = from;
+    half_.assign(static_cast<std::size_t>(g_.size()), 0);
+    std::vector<int> order;
+    order.reserve(targets_.size());
+    const int to_half = half_of(to);
+    for (int w : targets_) {
+      const int h = half_of({w, 1});
+      half_[static_cast<std::size_t>(w)] = static_cast<char>(h);
+      // Keep w unless its direction is strictly after `to`.
+      if (full || h < to_half || (h == to_half && turn(to, {w, 1}) <= 0)) order.push_back(w);
     }
-    const Node& a = g.node(w);
-    const Node& o = g.node(p);
-    int dy;
-    if (a.y.sup() < o.y.inf()) dy = -1;
-    else if (a.y.inf() > o.y.sup()) dy = 1;
-    else dy = sign_of(CGAL::compare_y(a.exact, o.exact));
-    upper[static_cast<std::size_t>(w)] = dy > 0 || (dy == 0 && g.compare_xy(w, p) > 0);
-    order.push_back(w);
+    sort_by_angle(order);
+    active_.clear();
+    std::fill(is_active_.begin(), is_active_.end(), 0);
+    // Active at the start: edges whose counter-clockwise span runs across the start ray.
+    for (std::size_t i = 0; i < g_.edges().size(); ++i) {
+      if (excluded_[i]) continue;
+      const Edge& e = g_.edges()[i];
+      // Both ends in one half: the edge cannot cross the start ray (most edges, no arithmetic).
+      if (half_[static_cast<std::size_t>(e.a)] == half_[static_cast<std::size_t>(e.b)]) continue;
+      const int o = g_.orientation(p_, e.a, e.b);
+      if (o == 0) continue;  // radial: never crosses a ray
+      const int cw = o > 0 ? e.a : e.b, ccw = o > 0 ? e.b : e.a;
+      if (half_[static_cast<std::size_t>(cw)] == 1 && half_[static_cast<std::size_t>(ccw)] == 0) insert(static_cast<int>(i));
+    }
+    int previous = -1;
+    for (int w : order) {
+      decide(w, previous);
+      advance_past(w);
+      previous = w;
+    }
   }
-  std::sort(order.begin(), order.end(), [&](int a, int b) {
-    const char ua = upper[static_cast<std::size_t>(a)], ub = upper[static_cast<std::size_t>(b)];
-    if (ua != ub) return ua > ub;
-    const int o = g.orientation(p, a, b);
+
+ private:
+  // Orientation of direction d against direction e at p.
+  int turn(Direction d, Direction e) const { return d.sign * e.sign * g_.orientation(p_, d.node, e.node); }
+  // Do two collinear directions point the same way?
+  bool same_way(Direction d, Direction e) const {
+    const bool same_side = g_.compare_xy(p_, d.node) == g_.compare_xy(p_, e.node);
+    return (d.sign * e.sign > 0) == same_side;
+  }
+  // 0 for directions in [from, from + 180°), 1 for the rest.
+  int half_of(Direction d) const {
+    const int o = turn(from_, d);
+    return o > 0 || (o == 0 && same_way(from_, d)) ? 0 : 1;
+  }
+  bool before(int a, int b) const {
+    const char ha = half_[static_cast<std::size_t>(a)], hb = half_[static_cast<std::size_t>(b)];
+    if (ha != hb) return ha < hb;
+    const int o = g_.orientation(p_, a, b);
     if (o != 0) return o > 0;
-    // Same ray: the nearer one first.
-    return g.compare_xy(p, a) == g.compare_xy(a, b);
-  });
-
-  // Active edges, nearest to p first. Edges that do not cross each other keep one order along
-  // every ray that meets both, and that order is decided by which side of one edge's line the
-  // other and p lie on (the painter's test), so the set needs no notion of the current angle.
-  auto in_front = [&](int e1, int e2) {
-    if (e1 == e2) return false;
-    const Edge& s = g.edges()[static_cast<std::size_t>(e1)];
-    const Edge& t = g.edges()[static_cast<std::size_t>(e2)];
-    const int ta = g.orientation(s.a, s.b, t.a), tb = g.orientation(s.a, s.b, t.b);
-    if (ta == 0 && tb == 0) return e1 < e2;  // collinear edges are never active together
-    if (ta * tb >= 0) {
-      const int side = ta != 0 ? ta : tb;
-      return side != g.orientation(s.a, s.b, p);  // t beyond s's line: s is in front
-    }
-    const int sa = g.orientation(t.a, t.b, s.a), sb = g.orientation(t.a, t.b, s.b);
-    const int side = sa != 0 ? sa : sb;
-    return side == g.orientation(t.a, t.b, p);  // s on p's side of t's line: s is in front
-  };
-  std::set<int, decltype(in_front)> active(in_front);
-  std::vector<std::set<int, decltype(in_front)>::iterator> where(g.edges().size(), active.end());
-
-  auto endpoints_by_angle = [&](const Edge& e, int& cw, int& ccw) {
-    const int o = g.orientation(p, e.a, e.b);
-    if (o == 0) return false;  // radial: never crosses a ray
-    cw = o > 0 ? e.a : e.b;
-    ccw = o > 0 ? e.b : e.a;
-    return true;
-  };
-  // Initially active: edges that a ray just below +x meets, i.e. whose counter-clockwise span
-  // runs from the lower half-plane into the upper one.
-  for (std::size_t i = 0; i < g.edges().size(); ++i) {
-    if (excluded[i]) continue;
-    int cw, ccw;
-    if (!endpoints_by_angle(g.edges()[i], cw, ccw)) continue;
-    auto half = [&](int v) {
-      return g.compare_xy(v, p) == 0 ? 0 : static_cast<int>(upper[static_cast<std::size_t>(v)]);
-    };
-    if (half(cw) == 0 && half(ccw) == 1) where[i] = active.insert(static_cast<int>(i)).first;
+    return g_.compare_xy(p_, a) == g_.compare_xy(a, b);  // same ray: the nearer one first
   }
 
-  int previous = -1;
-  for (int w : order) {
-    bool seen = !g.enters_exterior(p, w) && !g.enters_exterior(w, p);
+  // Sort by a double pseudo-angle measured from `from`, then let an exact insertion pass repair
+  // the near-ties the doubles got wrong: O(n log n) double work plus O(n + inversions) exact.
+  void sort_by_angle(std::vector<int>& order) const {
+    const Node& o = g_.node(p_);
+    const Node& r = g_.node(from_.node);
+    const double rx = from_.sign * (r.x - o.x), ry = from_.sign * (r.y - o.y);
+    std::vector<std::pair<double, int>> keyed;
+    keyed.reserve(order.size());
+    for (int w : order) {
+      const double dx = g_.node(w).x - o.x, dy = g_.node(w).y - o.y;
+      const double x = dx * rx + dy * ry, y = dy * rx - dx * ry;  // rotated so `from` is +x
+      double key = y >= 0 ? (x >= 0 ? y / (x + y) : 1 - x / (y - x)) : (x < 0 ? 2 - y / (-x - y) : 3 + x / (x - y));
+      if (!std::isfinite(key)) key = 0;
+      const bool first_half = half_[static_cast<std::size_t>(w)] == 0;
+      if (first_half && key > 3) key -= 4;
+      if (!first_half && key < 1) key += 4;
+      keyed.emplace_back(key, w);
+    }
+    std::sort(keyed.begin(), keyed.end());
+    for (std::size_t i = 0; i < keyed.size(); ++i) order[i] = keyed[i].second;
+    for (std::size_t i = 1; i < order.size(); ++i) {
+      const int w = order[i];
+      std::size_t j = i;
+      while (j > 0 && before(w, order[j - 1])) {
+        order[j] = order[j - 1];
+        --j;
+      }
+      order[j] = w;
+    }
+  }
+
+  int p_side(int e) {
+    signed char& s = side_of_p_[static_cast<std::size_t>(e)];
+    if (s == 2) {
+      const Edge& edge = g_.edges()[static_cast<std::size_t>(e)];
+      s = static_cast<signed char>(g_.orientation(edge.a, edge.b, p_));
+    }
+    return s;
+  }
+
+  // Edges that do not cross keep one order along every ray that meets both, decided by which
+  // side of one edge's line the other and p lie on (the painter's test).
+  bool in_front(int e1, int e2) {
+    if (e1 == e2) return false;
+    const Edge& s = g_.edges()[static_cast<std::size_t>(e1)];
+    const Edge& t = g_.edges()[static_cast<std::size_t>(e2)];
+    const int ta = g_.orientation(s.a, s.b, t.a), tb = g_.orientation(s.a, s.b, t.b);
+    if (ta == 0 && tb == 0) return e1 < e2;  // collinear edges are never active together
+    if (ta * tb >= 0) return (ta != 0 ? ta : tb) != p_side(e1);  // t beyond s's line
+    const int sa = g_.orientation(t.a, t.b, s.a), sb = g_.orientation(t.a, t.b, s.b);
+    return (sa != 0 ? sa : sb) == p_side(e2);  // s on p's side of t's line
+  }
+
+  // The active edges, nearest first: few edges cross a ray, so a sorted vector beats a tree.
+  void insert(int e) {
+    active_.insert(std::lower_bound(active_.begin(), active_.end(), e, [&](int a, int b) { return in_front(a, b); }), e);
+    is_active_[static_cast<std::size_t>(e)] = 1;
+  }
+  // Inserting an edge that starts at w on the current ray: edges meeting the ray before w come
+  // first; only edges through w (starting there in the same event) need the painter's test.
+  void insert_at(int e, int w) {
+    auto it = std::partition_point(active_.begin(), active_.end(), [&](int f) {
+      const Edge& edge = g_.edges()[static_cast<std::size_t>(f)];
+      const int o = g_.orientation(edge.a, edge.b, w);
+      return o == 0 ? in_front(f, e) : o != p_side(f);
+    });
+    active_.insert(it, e);
+    is_active_[static_cast<std::size_t>(e)] = 1;
+  }
+  void erase(int e) {
+    active_.erase(std::find(active_.begin(), active_.end(), e));
+    is_active_[static_cast<std::size_t>(e)] = 0;
+  }
+
+  void decide(int w, int previous) {
+    bool seen = !g_.enters_exterior(w, p_) && !g_.enters_exterior(p_, w);
     // The segment starts at p, or at the previous point when that lies on the segment.
-    int from = p;
-    if (seen && previous >= 0 && g.strictly_between(p, previous, w)) {
+    int from = p_;
+    if (seen && previous >= 0 && g_.strictly_between(p_, previous, w)) {
       from = previous;
-      seen = visible[static_cast<std::size_t>(previous)] && !g.enters_exterior(previous, w);
+      seen = visible_[static_cast<std::size_t>(previous)] && !g_.enters_exterior(previous, w);
     }
     if (seen) {
-      for (int e : active) {
-        const Edge& edge = g.edges()[static_cast<std::size_t>(e)];
-        const int side_p = g.orientation(edge.a, edge.b, p);
-        const int side_w = g.orientation(edge.a, edge.b, w);
-        if (side_w == side_p) break;  // meets the ray beyond w, and so does every later edge
+      for (int e : active_) {
+        const Edge& edge = g_.edges()[static_cast<std::size_t>(e)];
+        const int side_p = p_side(e);
+        const int side_w = g_.orientation(edge.a, edge.b, w);
+        if (side_w == side_p) break;  // meets the ray beyond w, as does every later edge
         if (side_w == 0) continue;    // passes through w
-        if (from == p || g.orientation(edge.a, edge.b, from) == side_p) {
+        if (from == p_ || g_.orientation(edge.a, edge.b, from) == side_p) {
           seen = false;  // crosses the segment between `from` and w
           break;
         }
       }
     }
-    visible[static_cast<std::size_t>(w)] = seen;
-    // The ray moves past w: edges ending at w leave, edges starting at w enter.
-    for (int e : g.node(w).edges) {
-      if (excluded[static_cast<std::size_t>(e)]) continue;
-      const Edge& edge = g.edges()[static_cast<std::size_t>(e)];
-      const int other = edge.a == w ? edge.b : edge.a;
-      const int o = g.orientation(p, w, other);
-      if (o < 0 && where[static_cast<std::size_t>(e)] != active.end()) {
-        active.erase(where[static_cast<std::size_t>(e)]);
-        where[static_cast<std::size_t>(e)] = active.end();
-      }
-    }
-    for (int e : g.node(w).edges) {
-      if (excluded[static_cast<std::size_t>(e)]) continue;
-      const Edge& edge = g.edges()[static_cast<std::size_t>(e)];
-      const int other = edge.a == w ? edge.b : edge.a;
-      if (g.orientation(p, w, other) > 0 && where[static_cast<std::size_t>(e)] == active.end()) {
-        where[static_cast<std::size_t>(e)] = active.insert(e).first;
-      }
-    }
-    previous = w;
+    visible_[static_cast<std::size_t>(w)] = seen;
   }
+
+  // The ray moves past w: edges ending at w leave, then edges starting at w enter.
+  void advance_past(int w) {
+    const std::vector<int>& incident = g_.node(w).edges;
+    int turns[8];
+    const std::size_t cached = std::min<std::size_t>(incident.size(), 8);
+    for (std::size_t k = 0; k < incident.size(); ++k) {
+      const int e = incident[k];
+      if (excluded_[static_cast<std::size_t>(e)]) continue;
+      const Edge& edge = g_.edges()[static_cast<std::size_t>(e)];
+      const int o = g_.orientation(p_, w, edge.a == w ? edge.b : edge.a);
+      if (k < cached) turns[k] = o;
+      if (o < 0 && is_active_[static_cast<std::size_t>(e)]) erase(e);
+    }
+    for (std::size_t k = 0; k < incident.size(); ++k) {
+      const int e = incident[k];
+      if (excluded_[static_cast<std::size_t>(e)]) continue;
+      const Edge& edge = g_.edges()[static_cast<std::size_t>(e)];
+      const int o = k < cached ? turns[k] : g_.orientation(p_, w, edge.a == w ? edge.b : edge.a);
+      if (o > 0 && !is_active_[static_cast<std::size_t>(e)]) insert_at(e, w);
+    }
+  }
+
+  const Geometry& g_;
+  const int p_;
+  const std::vector<char>& excluded_;
+  std::vector<char>& visible_;
+  const std::vector<int>& targets_;
+  Direction from_{0, 1};
+  std::vector<char> half_;
+  std::vector<signed char> side_of_p_;
+  std::vector<char> is_active_;
+  std::vector<int> active_;
+};
+
+}  // namespace
+
+void sweep_visibility(const Geometry& g, int p, const std::vector<char>& excluded, std::vector<char>& visible,
+                      bool tangent_only) {
+  const int n = g.size();
+  std::vector<int> targets;
+  targets.reserve(static_cast<std::size_t>(n));
+  for (int w = 0; w < n; ++w) {
+    visible[static_cast<std::size_t>(w)] = 0;
+    if (g.compare_xy(w, p) == 0) {
+      visible[static_cast<std::size_t>(w)] = w != p;  // the same point sees itself
+      continue;
+    }
+    targets.push_back(w);
+  }
+  if (targets.empty()) return;
+  ArcSweep sweep(g, p, excluded, visible, targets);
+  const Node& source = g.node(p);
+  if (source.wedges.size() != 1) {
+    // Inside the region, or where the boundary passes more than once: every direction.
+    sweep.run({targets.front(), 1}, {targets.front(), 1}, true);
+    return;
+  }
+  // One wedge (prev, next): the free directions run from next counter-clockwise to prev.
+  const auto [prev, next] = source.wedges.front();
+  if (!tangent_only || g.orientation(p, prev, next) <= 0) {
+    sweep.run({next, 1}, {prev, 1}, false);
+    return;
+  }
+  // Tangent directions at a convex corner: the free directions minus the cone opposite the
+  // obstacle's corner, i.e. from next to the extension of prev, and from the extension of next
+  // to prev. (Two short sweeps cost less than one that passes over the cone.)
+  sweep.run({next, 1}, {prev, -1}, false);
+  sweep.run({next, -1}, {prev, 1}, false);
 }
 
 }  // namespace cspace::detail::vis

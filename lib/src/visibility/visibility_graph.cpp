@@ -13,10 +13,12 @@
 #include <boost/graph/astar_search.hpp>
 #include <boost/graph/dijkstra_shortest_paths.hpp>
 
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <map>
 #include <mutex>
+#include <thread>
 
 namespace cspace {
 
@@ -37,8 +39,12 @@ using Graph = boost::adjacency_list<boost::vecS, boost::vecS, boost::undirectedS
 vis::Node make_node(const CPoint& p) {
   vis::Node n;
   n.exact = p;
-  n.x = vis::Interval(CGAL::to_interval(p.x()));
-  n.y = vis::Interval(CGAL::to_interval(p.y()));
+  n.qx = CGAL::exact(p.x());
+  n.qy = CGAL::exact(p.y());
+  n.x = n.qx.get_d();
+  n.y = n.qy.get_d();
+  // get_d truncates: the exact value is within one ulp of the double.
+  n.err = std::max(std::fabs(n.x), std::fabs(n.y)) * 2.3e-16 + 1e-320;
   return n;
 }
 
@@ -151,13 +157,16 @@ void VisibilityGraph::Impl::extract_boundary() {
     add_ring(p.outer_boundary());  // counter-clockwise: the region on the left
     for (auto h = p.holes_begin(); h != p.holes_end(); ++h) add_ring(*h);  // clockwise
   }
+  {
+    const std::vector<vis::Node> copy = nodes;
+    vis::compute_turns(nodes, copy);
+  }
 }
 
 void VisibilityGraph::Impl::find_edges() {
   const auto t0 = Clock::now();
   const std::vector<vis::Node> none;
   const vis::Geometry g(nodes, boundary, none);
-  const vis::Rounding rounding;
   const int n = g.size();
   const bool reduced = method == VisibilityMethod::reduced;
   graph_vertex.assign(static_cast<std::size_t>(n), -1);
@@ -168,21 +177,36 @@ void VisibilityGraph::Impl::find_edges() {
     }
   }
   auto keep = [&](int u, int v) { return !reduced || (g.tangent_at(u, v) && g.tangent_at(v, u)); };
-  std::vector<char> visible(static_cast<std::size_t>(n));
-  for (int u : graph_node) {
-    if (method == VisibilityMethod::naive) {
+  // Sources are independent and the geometry is read-only: share them out over the cores.
+  const unsigned workers = std::max(1u, std::min(8u, std::thread::hardware_concurrency()));
+  std::vector<std::vector<std::pair<std::size_t, std::size_t>>> found(workers);
+  std::atomic<std::size_t> next{0};
+  auto work = [&](unsigned worker) {
+    std::vector<char> visible(static_cast<std::size_t>(n));
+    auto& out = found[worker];
+    // Sources are taken from a shared counter, so a slower core simply does fewer.
+    for (std::size_t k; (k = next.fetch_add(1)) < graph_node.size();) {
+      const int u = graph_node[k];
+      const std::size_t gu = static_cast<std::size_t>(graph_vertex[static_cast<std::size_t>(u)]);
+      if (method == VisibilityMethod::naive) {
+        for (int v : graph_node) {
+          if (v > u && visible_naive(g, u, v)) out.emplace_back(gu, graph_vertex[static_cast<std::size_t>(v)]);
+        }
+        continue;
+      }
+      vis::sweep_visibility(g, u, vis::edges_through(g, u), visible, reduced);
       for (int v : graph_node) {
-        if (v > u && visible_naive(g, u, v)) edges.emplace_back(graph_vertex[static_cast<std::size_t>(u)], graph_vertex[static_cast<std::size_t>(v)]);
-      }
-      continue;
-    }
-    vis::sweep_visibility(g, u, vis::edges_through(g, u), visible);
-    for (int v : graph_node) {
-      if (v > u && visible[static_cast<std::size_t>(v)] && keep(u, v)) {
-        edges.emplace_back(graph_vertex[static_cast<std::size_t>(u)], graph_vertex[static_cast<std::size_t>(v)]);
+        if (v > u && visible[static_cast<std::size_t>(v)] && keep(u, v)) {
+          out.emplace_back(gu, graph_vertex[static_cast<std::size_t>(v)]);
+        }
       }
     }
-  }
+  };
+  std::vector<std::thread> threads;
+  for (unsigned w = 1; w < workers; ++w) threads.emplace_back(work, w);
+  work(0);
+  for (std::thread& t : threads) t.join();
+  for (const auto& part : found) edges.insert(edges.end(), part.begin(), part.end());
   std::sort(edges.begin(), edges.end());
   visibility_seconds = seconds_since(t0);
 }
@@ -299,7 +323,6 @@ ShortestPath VisibilityGraph::shortest_path(const ExactPoint2& start, const Exac
   points[t] = goal.approx();
   {
     const vis::Geometry g(m.nodes, m.boundary, extra);
-    const vis::Rounding rounding;
     std::vector<char> visible(static_cast<std::size_t>(g.size()));
     const bool reduced = m.method == VisibilityMethod::reduced;
     for (const auto& [from, slot] : {std::pair{s_node, s}, std::pair{g_node, t}}) {

@@ -1,0 +1,81 @@
+// SPDX-License-Identifier: MIT
+// Visibility graph construction (naive, sweep, reduced) and one query, on random disjoint
+// polygons with 250 to 4,000 vertices in all.
+#include <cspace/visibility_graph.hpp>
+
+#include "cspace/random_polygons.hpp"
+
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+
+namespace {
+
+using namespace cspace;
+
+// Star-shaped octagons (non-convex), one per cell of a square grid of 3 x 3 cells, so they are
+// disjoint; `vertices` / 8 of them, start and goal at opposite corners of the bounds.
+Scene random_polygons(int vertices) {
+  std::mt19937_64 rng(static_cast<std::uint64_t>(vertices));
+  const int count = vertices / 8;
+  const int side = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(count))));
+  Scene scene;
+  std::uniform_real_distribution<double> jitter(-0.3, 0.3);
+  for (int i = 0; i < count; ++i) {
+    const double cx = 3.0 * (i % side) + 1.5 + jitter(rng), cy = 3.0 * (i / side) + 1.5 + jitter(rng);
+    scene.obstacles.push_back({"P" + std::to_string(i), {test::random_star(rng, cx, cy, 8, 0.6, 1.2), {}}});
+  }
+  const Decimal far = Decimal(3 * side);
+  scene.bounds = ExactBox2{{Decimal(0), Decimal(0)}, {far, far}};
+  scene.start = Placement{{Decimal::parse("0.05"), Decimal::parse("0.05")}, {}};
+  scene.goal = Placement{{far - Decimal::parse("0.05"), far - Decimal::parse("0.05")}, {}};
+  return scene;
+}
+
+void BM_Build(benchmark::State& state) {
+  const Scene scene = random_polygons(static_cast<int>(state.range(0)));
+  const auto method = static_cast<VisibilityMethod>(state.range(1));
+  std::size_t vertices = 0, edges = 0;
+  for (auto _ : state) {
+    const VisibilityGraph graph(scene, {method, {}, 0.0});
+    vertices = graph.vertex_count();
+    edges = graph.edge_count();
+    benchmark::DoNotOptimize(edges);
+  }
+  state.counters["graph_vertices"] = static_cast<double>(vertices);
+  state.counters["graph_edges"] = static_cast<double>(edges);
+  const char* names[] = {"naive", "sweep", "reduced"};
+  state.SetLabel(names[state.range(1)]);
+  state.SetComplexityN(state.range(0));
+}
+BENCHMARK(BM_Build)
+    ->ArgsProduct({{250, 500, 1000, 2000, 4000}, {static_cast<int>(VisibilityMethod::sweep)}})
+    ->Unit(benchmark::kMillisecond)->Complexity();
+BENCHMARK(BM_Build)
+    ->ArgsProduct({{250, 500, 1000, 2000, 4000}, {static_cast<int>(VisibilityMethod::reduced)}})
+    ->Unit(benchmark::kMillisecond)->Complexity();
+BENCHMARK(BM_Build)
+    ->ArgsProduct({{250, 500, 1000, 2000}, {static_cast<int>(VisibilityMethod::naive)}})
+    ->Unit(benchmark::kMillisecond)->Iterations(1);
+
+void BM_Query(benchmark::State& state) {
+  const Scene scene = random_polygons(static_cast<int>(state.range(0)));
+  const auto method = static_cast<VisibilityMethod>(state.range(1));
+  const VisibilityGraph graph(scene, {method, {}, 0.0});
+  std::size_t settled = 0;
+  for (auto _ : state) {
+    const ShortestPath p = graph.shortest_path(scene.start->position, scene.goal->position);
+    settled = p.settled;
+    benchmark::DoNotOptimize(settled);
+  }
+  state.counters["settled"] = static_cast<double>(settled);
+  state.SetLabel(method == VisibilityMethod::reduced ? "reduced" : "sweep");
+}
+BENCHMARK(BM_Query)
+    ->ArgsProduct({{250, 1000, 4000},
+                   {static_cast<int>(VisibilityMethod::sweep), static_cast<int>(VisibilityMethod::reduced)}})
+    ->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();
