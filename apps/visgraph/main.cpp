@@ -89,7 +89,8 @@ int main(int argc, char** argv) {
       "Builds the visibility graph of a scene's free region (obstacles merged by exact union) and\n"
       "finds the shortest path from start to goal with Boost.Graph. With --robot or --robot-rect\n"
       "it plans for the robot's reference point among the C-obstacles, so the path is shortest\n"
-      "for the translating robot. Reads .scene, .poly and .wkt files."};
+      "for the translating robot (to use a scene's own robot, give the scene as --robot).\n"
+      "Without them it plans for a point. Reads .scene, .poly and .wkt files."};
   std::string scene_path, robot_file, svg_path, method_text = "sweep", search_text = "astar";
   std::vector<std::string> robot_rect, start_xy, goal_xy;
   double theta = 0.0;
@@ -124,7 +125,7 @@ int main(int argc, char** argv) {
                                     : method_text == "reduced" ? VisibilityMethod::reduced
                                                                : VisibilityMethod::sweep;
     VisibilityOptions options{method, std::nullopt, theta};
-    if (cspace_mode || !robot.is_point()) options.robot = robot.shape;
+    if (cspace_mode && !robot.is_point()) options.robot = robot.shape;
     const VisibilityGraph graph(scene, options);
     const ExactPoint2 start = scene.start->position, goal = scene.goal->position;
     const ShortestPath dijkstra = graph.shortest_path(start, goal, SearchAlgorithm::dijkstra);

@@ -63,3 +63,34 @@ cspace_app_test(overlap.robot_file_without_robot --exit 1 --empty-stdout --absen
 cspace_app_test(overlap.bad_scene_writes_nothing --exit 1 --empty-stdout --absent out.svg --absent out.wkt
   --stderr "self-intersecting.scene:3:14: error:"
   -- ${OVERLAP} ${BAD}/self-intersecting.scene --svg out.svg --wkt out.wkt)
+
+set(VISGRAPH $<TARGET_FILE:visgraph>)
+cspace_app_test(visgraph.help --exit 0 --stdout "Usage" --stdout "--method" -- ${VISGRAPH} --help)
+cspace_app_test(visgraph.env1 --exit 0 --stdout "length: 11.6832385059" --stdout "path: (1, 1) (4, 3) (6, 7) (9, 9)"
+  -- ${VISGRAPH} ${DATA}/env1.scene)
+cspace_app_test(visgraph.env1_reduced_dijkstra --exit 0 --stdout "length: 11.6832385059" --stdout "graph: reduced"
+  -- ${VISGRAPH} ${DATA}/env1.scene --method reduced --search dijkstra)
+cspace_app_test(visgraph.env1_naive --exit 0 --stdout "length: 11.6832385059" --stdout "12 vertices, 40 edges"
+  -- ${VISGRAPH} ${DATA}/env1.scene --method naive)
+cspace_app_test(visgraph.box_robot --exit 0 --stdout "robot: box (C-space mode)" --stdout "(4.5, 2.75)" --xml box.svg
+  -- ${VISGRAPH} ${DATA}/env1.scene --robot ${DATA}/robots/box.scene --svg box.svg --show-graph)
+cspace_app_test(visgraph.poly --exit 0 --stdout "path: (0.5, 11) (2.5, 8) (4, 4) (11, 0.5)"
+  -- ${VISGRAPH} ${DATA}/l-room.poly --start 0.5 11 --goal 11 0.5)
+cspace_app_test(visgraph.wkt --exit 0 --stdout "length: 11.6832385059"
+  -- ${VISGRAPH} ${DATA}/obstacles.wkt --start 1 1 --goal 9 9)
+cspace_app_test(visgraph.json --exit 0 --stdout "\"status\": \"found\"" --stdout "\"astar\":"
+  -- ${VISGRAPH} ${DATA}/env2.scene --json)
+cspace_app_test(visgraph.start_in_obstacle --exit 1 --empty-stdout --absent out.svg
+  --stderr "start (3.5, 4) is inside obstacle 'A'"
+  -- ${VISGRAPH} ${DATA}/env1.scene --start 3.5 4 --svg out.svg)
+cspace_app_test(visgraph.goal_outside --exit 1 --empty-stdout --stderr "goal (11, 5) is outside the free region"
+  -- ${VISGRAPH} ${DATA}/env1.scene --goal 11 5)
+cspace_app_test(visgraph.cspace_start_blocked --exit 1 --empty-stdout --stderr "inside the C-obstacle of 'left'"
+  -- ${VISGRAPH} ${DATA}/narrow-gap.scene --robot-rect 1 0.5 --start 1.6 5)
+cspace_app_test(visgraph.no_start --exit 2 --empty-stdout --stderr "has no start or goal"
+  -- ${VISGRAPH} ${DATA}/l-room.poly)
+cspace_app_test(visgraph.bad_method --exit 2 --empty-stdout -- ${VISGRAPH} ${DATA}/env1.scene --method fast)
+cspace_app_test(visgraph.bad_start_number --exit 2 --empty-stdout --stderr "'x' is not a number"
+  -- ${VISGRAPH} ${DATA}/env1.scene --start x 1)
+cspace_app_test(visgraph.unreachable --exit 0 --stdout "no path"
+  -- ${VISGRAPH} ${CMAKE_CURRENT_SOURCE_DIR}/../data/ring.scene)

@@ -109,15 +109,16 @@ TEST(VisibilityGraph, CSpaceModePlansForTheRobotsReferencePoint) {
   const ShortestPath p = g.shortest_path(s.start->position, s.goal->position);
   ASSERT_EQ(p.status, PathStatus::found);
   EXPECT_NEAR(p.length, 3 + 2 * std::sqrt(1.5 * 1.5 + 1.25 * 1.25), 1e-12);
-  // The narrow gap is closed for the box: its path goes around both walls, longer than the
-  // point robot's path through the gap.
+  // Through the 0.3-wide slot between the walls of data/narrow-gap.scene: a point goes
+  // straight up (length 8); the box cannot (its C-obstacles merge into [1.5, 6.8] x
+  // [1.75, 8.25]) and goes around: 6.5 + 2 sqrt(2.65² + 0.75²).
   const Scene gap = read_scene_file(kData + "/narrow-gap.scene");
-  const double point = length_of(gap);
+  const ExactPoint2 below = pt("4.15", "1"), above = pt("4.15", "9");
+  EXPECT_NEAR(VisibilityGraph(gap).shortest_path(below, above).length, 8.0, 1e-12);
   const VisibilityGraph cg(gap, {VisibilityMethod::reduced, gap.robot->shape, 0.0});
-  const ShortestPath around = cg.shortest_path(gap.start->position, gap.goal->position);
+  const ShortestPath around = cg.shortest_path(below, above);
   ASSERT_EQ(around.status, PathStatus::found);
-  EXPECT_GT(around.length, point + 1.0);
-  for (const Point2& q : around.points) EXPECT_FALSE(q.x() > 3.9 && q.x() < 4.4 && q.y() > 2 && q.y() < 8);
+  EXPECT_NEAR(around.length, 6.5 + 2 * std::sqrt(2.65 * 2.65 + 0.75 * 0.75), 1e-12);
   try {
     cg.shortest_path(pt("1.6", "5"), gap.goal->position);  // the box would overlap 'left'
     FAIL();

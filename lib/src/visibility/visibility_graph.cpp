@@ -178,7 +178,9 @@ void VisibilityGraph::Impl::find_edges() {
   }
   auto keep = [&](int u, int v) { return !reduced || (g.tangent_at(u, v) && g.tangent_at(v, u)); };
   // Sources are independent and the geometry is read-only: share them out over the cores.
-  const unsigned workers = std::max(1u, std::min(8u, std::thread::hardware_concurrency()));
+  // (Small graphs are not worth a thread.)
+  const unsigned workers =
+      graph_node.size() < 256 ? 1u : std::max(1u, std::min(8u, std::thread::hardware_concurrency()));
   std::vector<std::vector<std::pair<std::size_t, std::size_t>>> found(workers);
   std::atomic<std::size_t> next{0};
   auto work = [&](unsigned worker) {
