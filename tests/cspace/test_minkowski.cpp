@@ -218,6 +218,18 @@ TEST(Minkowski, FreeSpaceIsShrunkBoundsMinusCObstacles) {
   EXPECT_DOUBLE_EQ(free_space(room, box.robot->shape, 90.0).area(), 0.5 * 3.0);
   EXPECT_DOUBLE_EQ(free_space(room, Polygon{}).area(), 7.0);
   EXPECT_THROW(free_space(parse_scene("rect A 0 0 1 1\n"), Polygon{}), InvalidArgument);
+  // Disjoint obstacles strictly inside the bounds take a shortcut (the box with the obstacles
+  // as holes, no Boolean operation); it must agree with the general subtraction.
+  std::mt19937_64 rng(9);
+  Scene stars = parse_scene("bounds 0 0 30 30\n");
+  for (int i = 0; i < 25; ++i) {
+    stars.obstacles.push_back({"S" + std::to_string(i), {test::random_star(rng, 3 + 6 * (i % 5), 3 + 6 * (i / 5), 7, 0.5, 2.5), {}}});
+  }
+  std::vector<Region> each;
+  for (const Obstacle& o : stars.obstacles) each.push_back(Region(o.shape));
+  const Region general = Region::box(*stars.bounds).subtracted(Region::union_of(each));
+  EXPECT_TRUE(same_region(free_space(stars, Polygon{}), general));
+  EXPECT_EQ(free_space(stars, Polygon{}).polygons()[0].holes.size(), 25u);
   // A robot bigger than the workspace has no free space.
   const Polygon huge = make_rectangle(Decimal(0), Decimal(0), Decimal(20), Decimal(1));
   EXPECT_TRUE(free_space(s, huge).empty());

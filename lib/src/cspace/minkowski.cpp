@@ -7,6 +7,7 @@
 #include "detail/region_impl.hpp"
 
 #include <CGAL/Gmpz.h>
+#include <CGAL/box_intersection_d.h>
 #include <CGAL/Polygon_set_2.h>
 #include <CGAL/Polygon_triangulation_decomposition_2.h>
 #include <CGAL/convex_hull_2.h>
@@ -14,6 +15,7 @@
 #include <CGAL/rational_rotation.h>
 
 #include <cmath>
+#include <optional>
 #include <iterator>
 
 namespace cspace {
@@ -207,6 +209,61 @@ Region eroded(const Polygon& enclosure, const CPolygon& reflected) {
   return reachable.subtracted(Region::union_of(sweeps));
 }
 
+// The box minus obstacles that are simple polygons, pairwise disjoint (not even touching) and
+// strictly inside the box, is the box with the obstacles as holes: no Boolean operation is
+// needed. Nothing when the obstacles do not qualify.
+std::optional<Region> box_with_disjoint_holes(const CPolygon& box, const std::vector<Region>& blocked) {
+  const CGAL::Bbox_2 frame = box.bbox();
+  const FT x0 = box.left_vertex()->x(), x1 = box.right_vertex()->x();
+  const FT y0 = box.bottom_vertex()->y(), y1 = box.top_vertex()->y();
+  std::vector<const CPolygon*> polygons;
+  for (const Region& r : blocked) {
+    for (const CPolygonWithHoles& p : r.impl().polygons) {
+      if (p.number_of_holes() > 0) return std::nullopt;
+      polygons.push_back(&p.outer_boundary());
+    }
+  }
+  using SegmentBox = CGAL::Box_intersection_d::Box_with_info_d<double, 2, std::pair<std::size_t, detail::CSegment>>;
+  using PolygonBox = CGAL::Box_intersection_d::Box_with_info_d<double, 2, std::size_t>;
+  std::vector<SegmentBox> segments;
+  std::vector<PolygonBox> boxes;
+  for (std::size_t i = 0; i < polygons.size(); ++i) {
+    const CPolygon& p = *polygons[i];
+    const CGAL::Bbox_2 b = p.bbox();
+    if (!(b.xmin() > frame.xmin() && b.xmax() < frame.xmax() && b.ymin() > frame.ymin() && b.ymax() < frame.ymax())) {
+      for (const CPoint& v : p.container()) {
+        if (!(v.x() > x0 && v.x() < x1 && v.y() > y0 && v.y() < y1)) return std::nullopt;
+      }
+    }
+    boxes.emplace_back(b, i);
+    for (auto e = p.edges_begin(); e != p.edges_end(); ++e) segments.emplace_back(e->bbox(), std::make_pair(i, *e));
+  }
+  struct Meets {};
+  try {
+    CGAL::box_self_intersection_d(segments.begin(), segments.end(), [](const SegmentBox& a, const SegmentBox& b) {
+      if (a.info().first != b.info().first && CGAL::do_intersect(a.info().second, b.info().second)) throw Meets{};
+    });
+    // Boundaries apart: one polygon can still hold another.
+    CGAL::box_self_intersection_d(boxes.begin(), boxes.end(), [&](const PolygonBox& a, const PolygonBox& b) {
+      const CPolygon& p = *polygons[a.info()];
+      const CPolygon& q = *polygons[b.info()];
+      if (q.bounded_side(p.vertex(0)) != CGAL::ON_UNBOUNDED_SIDE ||
+          p.bounded_side(q.vertex(0)) != CGAL::ON_UNBOUNDED_SIDE) {
+        throw Meets{};
+      }
+    });
+  } catch (const Meets&) {
+    return std::nullopt;
+  }
+  CPolygonWithHoles result(box);
+  for (const CPolygon* p : polygons) {
+    CPolygon hole = *p;
+    if (hole.is_counterclockwise_oriented()) hole.reverse_orientation();
+    result.add_hole(std::move(hole));
+  }
+  return make_region({std::move(result)});
+}
+
 }  // namespace
 
 Region free_space(const Scene& scene, const Polygon& robot, double theta_degrees) {
@@ -243,6 +300,9 @@ Region free_space(const Scene& scene, const Polygon& robot, double theta_degrees
   std::vector<Region> blocked;
   for (const Obstacle& o : scene.obstacles) {
     blocked.push_back(detail::cobstacle_exact(detail::oriented(detail::to_cgal(o.shape)), reflected));
+  }
+  if (scene.enclosures.empty() && workspace->components() == 1) {
+    if (auto quick = box_with_disjoint_holes(workspace->impl().polygons[0].outer_boundary(), blocked)) return *quick;
   }
   return workspace->subtracted(Region::union_of(blocked));
 }

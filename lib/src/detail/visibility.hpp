@@ -49,14 +49,19 @@ class Geometry {
   /// Sign of the turn i -> j -> k: +1 left, -1 right, 0 collinear (exact).
   int orientation(int i, int j, int k) const {
     if (i == j || j == k || i == k) return 0;  // shared endpoints are common: no arithmetic
-    const Node& a = node(i);
-    const Node& b = node(j);
-    const Node& c = node(k);
+    const XY& a = xy_[static_cast<std::size_t>(i)];
+    const XY& b = xy_[static_cast<std::size_t>(j)];
+    const XY& c = xy_[static_cast<std::size_t>(k)];
     const double d = (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
     if (d > orientation_bound_) return 1;
     if (d < -orientation_bound_) return -1;
-    return exact_orientation(a, b, c);
+    return exact_orientation(node(i), node(j), node(k));
   }
+  /// The nearest doubles of a node's coordinates (a compact copy, for cache-friendly filters).
+  struct XY {
+    double x, y;
+  };
+  const XY& xy(int i) const { return xy_[static_cast<std::size_t>(i)]; }
   /// Sign of the lexicographic (x, then y) comparison of two points (exact).
   int compare_xy(int i, int j) const;
   /// True when v lies strictly between p and q on the segment pq.
@@ -72,10 +77,12 @@ class Geometry {
 
  private:
   static int exact_orientation(const Node& a, const Node& b, const Node& c);
+  static int exact_compare_xy(const Node& a, const Node& b);
 
   const std::vector<Node>& base_;
   const std::vector<Edge>& edges_;
   const std::vector<Node>& extra_;
+  std::vector<XY> xy_;
   const Node* base_data_;
   const Node* extra_data_;
   int base_count_;

@@ -21,10 +21,12 @@ Geometry::Geometry(const std::vector<Node>& base, const std::vector<Edge>& edges
   // difference is within e = 2 err + 4 u m of its exact value and at most 2 m + e in size, so
   // the determinant is within 4 e (2 m + e) + 8 u (2 m + e)² of the exact one.
   double m = 0, err = 0;
+  xy_.reserve(base.size() + extra.size());
   for (const auto* nodes : {&base, &extra}) {
     for (const Node& n : *nodes) {
       m = std::max({m, std::fabs(n.x), std::fabs(n.y)});
       err = std::max(err, n.err);
+      xy_.push_back({n.x, n.y});
     }
   }
   const double e = 2 * err + 4 * kU * m;
@@ -40,10 +42,14 @@ int Geometry::exact_orientation(const Node& a, const Node& b, const Node& c) {
 
 int Geometry::compare_xy(int i, int j) const {
   if (i == j) return 0;
-  const Node& a = node(i);
-  const Node& b = node(j);
+  const XY& a = xy_[static_cast<std::size_t>(i)];
+  const XY& b = xy_[static_cast<std::size_t>(j)];
   if (a.x + coordinate_bound_ < b.x) return -1;
   if (a.x > b.x + coordinate_bound_) return 1;
+  return exact_compare_xy(node(i), node(j));
+}
+
+int Geometry::exact_compare_xy(const Node& a, const Node& b) {
   const int cx = cmp(a.qx, b.qx);
   if (cx != 0) return cx < 0 ? -1 : 1;
   const int cy = cmp(a.qy, b.qy);
@@ -146,23 +152,41 @@ struct Direction {
   int sign;
 };
 
+// Buffers reused from one sweep to the next on the same thread (no allocation per source).
+struct Scratch {
+  std::vector<int> targets, order, active;
+  std::vector<std::pair<double, int>> keyed;
+  std::vector<char> half, is_active;
+  std::vector<signed char> side_of_p;
+};
+
 // One sweep over the closed arc from `from` counter-clockwise to `to` (the whole circle when
 // `full`), deciding visibility for the targets in it.
 class ArcSweep {
  public:
   ArcSweep(const Geometry& g, int p, const std::vector<char>& excluded, std::vector<char>& visible,
-           const std::vector<int>& targets)
-      : g_(g), p_(p), excluded_(excluded), visible_(visible), targets_(targets),
-        side_of_p_(g.edges().size(), 2), is_active_(g.edges().size(), 0) {}
+           const std::vector<int>& targets, Scratch& scratch)
+      : g_(g), p_(p), excluded_(excluded), visible_(visible), targets_(targets), half_(scratch.half),
+        side_of_p_(scratch.side_of_p), is_active_(scratch.is_active), active_(scratch.active),
+        order_(scratch.order), keyed_(scratch.keyed) {
+    side_of_p_.assign(g.edges().size(), 2);
+    is_active_.assign(g.edges().size(), 0);
+  }
 
-  void run(Direction from, Direction to, bool full) {
+  // Sweeps the closed arc from `from` counter-clockwise to `to` (or the whole circle). With
+  // `reuse_opposite`, the previous run started at the opposite direction, so each point's half
+  // is simply the other one (the halves of d and -d are complements), and no arithmetic is
+  // needed to classify the points again. `in_free_directions`: the arc lies inside p's free
+  // directions, so no target there can point into p's own obstacle.
+  void run(Direction from, Direction to, bool full, bool reuse_opposite = false, bool in_free_directions = false) {
     from_ = from;
-    half_.assign(static_cast<std::size_t>(g_.size()), 0);
-    std::vector<int> order;
-    order.reserve(targets_.size());
+    in_free_directions_ = in_free_directions;
+    if (!reuse_opposite) half_.assign(static_cast<std::size_t>(g_.size()), 0);
+    std::vector<int>& order = order_;
+    order.clear();
     const int to_half = half_of(to);
     for (int w : targets_) {
-      const int h = half_of({w, 1});
+      const int h = reuse_opposite ? 1 - half_[static_cast<std::size_t>(w)] : half_of({w, 1});
       half_[static_cast<std::size_t>(w)] = static_cast<char>(h);
       // Keep w unless its direction is strictly after `to`.
       if (full || h < to_half || (h == to_half && turn(to, {w, 1}) <= 0)) order.push_back(w);
@@ -212,14 +236,14 @@ class ArcSweep {
 
   // Sort by a double pseudo-angle measured from `from`, then let an exact insertion pass repair
   // the near-ties the doubles got wrong: O(n log n) double work plus O(n + inversions) exact.
-  void sort_by_angle(std::vector<int>& order) const {
-    const Node& o = g_.node(p_);
-    const Node& r = g_.node(from_.node);
+  void sort_by_angle(std::vector<int>& order) {
+    const Geometry::XY& o = g_.xy(p_);
+    const Geometry::XY& r = g_.xy(from_.node);
     const double rx = from_.sign * (r.x - o.x), ry = from_.sign * (r.y - o.y);
-    std::vector<std::pair<double, int>> keyed;
-    keyed.reserve(order.size());
+    std::vector<std::pair<double, int>>& keyed = keyed_;
+    keyed.clear();
     for (int w : order) {
-      const double dx = g_.node(w).x - o.x, dy = g_.node(w).y - o.y;
+      const double dx = g_.xy(w).x - o.x, dy = g_.xy(w).y - o.y;
       const double x = dx * rx + dy * ry, y = dy * rx - dx * ry;  // rotated so `from` is +x
       double key = y >= 0 ? (x >= 0 ? y / (x + y) : 1 - x / (y - x)) : (x < 0 ? 2 - y / (-x - y) : 3 + x / (x - y));
       if (!std::isfinite(key)) key = 0;
@@ -285,7 +309,7 @@ class ArcSweep {
   }
 
   void decide(int w, int previous) {
-    bool seen = !g_.enters_exterior(w, p_) && !g_.enters_exterior(p_, w);
+    bool seen = !g_.enters_exterior(w, p_) && (in_free_directions_ || !g_.enters_exterior(p_, w));
     // The segment starts at p, or at the previous point when that lies on the segment.
     int from = p_;
     if (seen && previous >= 0 && g_.strictly_between(p_, previous, w)) {
@@ -336,10 +360,13 @@ class ArcSweep {
   std::vector<char>& visible_;
   const std::vector<int>& targets_;
   Direction from_{0, 1};
-  std::vector<char> half_;
-  std::vector<signed char> side_of_p_;
-  std::vector<char> is_active_;
-  std::vector<int> active_;
+  bool in_free_directions_ = false;
+  std::vector<char>& half_;
+  std::vector<signed char>& side_of_p_;
+  std::vector<char>& is_active_;
+  std::vector<int>& active_;
+  std::vector<int>& order_;
+  std::vector<std::pair<double, int>>& keyed_;
 };
 
 }  // namespace
@@ -347,8 +374,9 @@ class ArcSweep {
 void sweep_visibility(const Geometry& g, int p, const std::vector<char>& excluded, std::vector<char>& visible,
                       bool tangent_only) {
   const int n = g.size();
-  std::vector<int> targets;
-  targets.reserve(static_cast<std::size_t>(n));
+  thread_local Scratch scratch;
+  std::vector<int>& targets = scratch.targets;
+  targets.clear();
   for (int w = 0; w < n; ++w) {
     visible[static_cast<std::size_t>(w)] = 0;
     if (g.compare_xy(w, p) == 0) {
@@ -358,7 +386,7 @@ void sweep_visibility(const Geometry& g, int p, const std::vector<char>& exclude
     targets.push_back(w);
   }
   if (targets.empty()) return;
-  ArcSweep sweep(g, p, excluded, visible, targets);
+  ArcSweep sweep(g, p, excluded, visible, targets, scratch);
   const Node& source = g.node(p);
   if (source.wedges.size() != 1) {
     // Inside the region, or where the boundary passes more than once: every direction.
@@ -368,14 +396,14 @@ void sweep_visibility(const Geometry& g, int p, const std::vector<char>& exclude
   // One wedge (prev, next): the free directions run from next counter-clockwise to prev.
   const auto [prev, next] = source.wedges.front();
   if (!tangent_only || g.orientation(p, prev, next) <= 0) {
-    sweep.run({next, 1}, {prev, 1}, false);
+    sweep.run({next, 1}, {prev, 1}, false, false, true);
     return;
   }
   // Tangent directions at a convex corner: the free directions minus the cone opposite the
   // obstacle's corner, i.e. from next to the extension of prev, and from the extension of next
   // to prev. (Two short sweeps cost less than one that passes over the cone.)
-  sweep.run({next, 1}, {prev, -1}, false);
-  sweep.run({next, -1}, {prev, 1}, false);
+  sweep.run({next, 1}, {prev, -1}, false, false, true);
+  sweep.run({next, -1}, {prev, 1}, false, true, true);
 }
 
 }  // namespace cspace::detail::vis
