@@ -15,4 +15,8 @@ add_executable(visgraph visgraph/main.cpp)
 target_link_libraries(visgraph PRIVATE cspace::cspace CLI11::CLI11 nlohmann_json::nlohmann_json)
 cspace_set_warnings(visgraph)
 
-install(TARGETS cspace-convert cspace-overlap visgraph RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+add_executable(cspace-grid cspace-grid/main.cpp)
+target_link_libraries(cspace-grid PRIVATE cspace::cspace CLI11::CLI11 nlohmann_json::nlohmann_json)
+cspace_set_warnings(cspace-grid)
+
+install(TARGETS cspace-convert cspace-overlap visgraph cspace-grid RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

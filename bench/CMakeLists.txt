@@ -11,3 +11,8 @@ add_executable(bench_visibility bench_visibility.cpp)
 target_link_libraries(bench_visibility PRIVATE cspace::cspace benchmark::benchmark)
 target_include_directories(bench_visibility PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 cspace_set_warnings(bench_visibility)
+
+add_executable(bench_grid bench_grid.cpp)
+target_link_libraries(bench_grid PRIVATE cspace::cspace benchmark::benchmark)
+target_compile_definitions(bench_grid PRIVATE CSPACE_MOVINGAI_DIR="${PROJECT_SOURCE_DIR}/tests/data/movingai")
+cspace_set_warnings(bench_grid)

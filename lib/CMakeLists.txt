@@ -17,6 +17,11 @@ add_library(cspace SHARED
   src/geometry/cgal_convert.cpp
   src/geometry/polygon.cpp
   src/geometry/validate.cpp
+  src/grid/grid_map.cpp
+  src/grid/heuristic.cpp
+  src/grid/rasterize.cpp
+  src/grid/scenario.cpp
+  src/grid/search.cpp
   src/io/file.cpp
   src/io/lexer.cpp
   src/io/reader_common.cpp

@@ -11,6 +11,7 @@ add_executable(cspace_tests
   cspace/test_minkowski.cpp
   cspace/test_overlap.cpp
   cspace/test_region.cpp
+  grid/test_grid.cpp
   io/test_scene_reader.cpp
   io/test_errors.cpp
   io/test_wkt.cpp

@@ -94,3 +94,28 @@ cspace_app_test(visgraph.bad_start_number --exit 2 --empty-stdout --stderr "'x' 
   -- ${VISGRAPH} ${DATA}/env1.scene --start x 1)
 cspace_app_test(visgraph.unreachable --exit 0 --stdout "no path"
   -- ${VISGRAPH} ${CMAKE_CURRENT_SOURCE_DIR}/../data/ring.scene)
+
+set(GRID $<TARGET_FILE:cspace-grid>)
+set(MAI ${PROJECT_SOURCE_DIR}/tests/data/movingai)
+cspace_app_test(grid.help --exit 0 --stdout "Usage" --stdout "audit" -- ${GRID} --help)
+cspace_app_test(grid.no_subcommand --exit 2 --empty-stdout -- ${GRID})
+cspace_app_test(grid.scen_arena --exit 0 --stdout "solved: 160" --stdout "mismatches: 0" -- ${GRID} scen ${MAI}/arena.map.scen)
+cspace_app_test(grid.scen_inadmissible --exit 1 --stdout "mismatches:" --stdout "expected"
+  -- ${GRID} scen ${MAI}/arena.map.scen --heuristic manhattan)
+cspace_app_test(grid.audit_all --exit 0 --stdout "euclidean                    uniform   8  NO"
+  --stdout "chebyshev                    uniform   8  yes        0  yes"
+  -- ${GRID} audit ${MAI}/arena.map --goal 24 24 --all)
+cspace_app_test(grid.audit_json --exit 0 --stdout "\"admissible\": false"
+  -- ${GRID} audit ${MAI}/arena.map --goal 24 24 --heuristic euclidean --cost uniform --json)
+cspace_app_test(grid.plan_svg --exit 0 --stdout "cost: 24.3848" --stdout "length: 20 cells" --xml plan.svg
+  -- ${GRID} plan ${MAI}/arena.map --start 1 11 --goal 20 24 --svg plan.svg)
+cspace_app_test(grid.plan_scene --exit 0 --stdout "map:" --stdout "cost:"
+  -- ${GRID} plan ${DATA}/env1.scene --cell 0.5 --start 1 17 --goal 17 1)
+cspace_app_test(grid.plan_blocked_start --exit 1 --empty-stdout --absent plan.svg --stderr "start (0, 0) is blocked"
+  -- ${GRID} plan ${MAI}/arena.map --start 0 0 --goal 20 24 --svg plan.svg)
+cspace_app_test(grid.scene_without_cell --exit 1 --empty-stdout --stderr "needs --cell SIZE"
+  -- ${GRID} plan ${DATA}/env1.scene --start 1 1 --goal 2 2)
+cspace_app_test(grid.bad_heuristic --exit 1 --empty-stdout --stderr "unknown name 'taxicab'"
+  -- ${GRID} plan ${MAI}/arena.map --start 1 11 --goal 20 24 --heuristic taxicab)
+cspace_app_test(grid.bad_connectivity --exit 2 --empty-stdout
+  -- ${GRID} plan ${MAI}/arena.map --start 1 11 --goal 20 24 --connectivity 6)

@@ -4,12 +4,14 @@
 
 #include <cspace/error.hpp>
 #include <cspace/exact.hpp>
+#include <cspace/grid.hpp>
 #include <cspace/minkowski.hpp>
 #include <cspace/overlap.hpp>
 #include <cspace/polygon.hpp>
 #include <cspace/region.hpp>
 #include <cspace/scene.hpp>
 #include <cspace/scene_io.hpp>
+#include <cspace/status.hpp>
 #include <cspace/svg.hpp>
 #include <cspace/version.hpp>
 #include <cspace/visibility_graph.hpp>

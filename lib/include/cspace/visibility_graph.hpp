@@ -6,6 +6,7 @@
 #include <cspace/polygon.hpp>
 #include <cspace/region.hpp>
 #include <cspace/scene.hpp>
+#include <cspace/status.hpp>
 
 #include <cstddef>
 #include <memory>
@@ -35,12 +36,6 @@ struct VisibilityOptions {
 enum class SearchAlgorithm {
   dijkstra,  ///< boost::dijkstra_shortest_paths, stopped when the goal is settled
   astar,     ///< boost::astar_search with the Euclidean distance to the goal
-};
-
-/// Outcome of a query.
-enum class PathStatus {
-  found,    ///< a shortest path exists
-  no_path,  ///< start and goal lie in different components of the free region
 };
 
 /// A shortest path and what it cost to find.

@@ -1,0 +1,273 @@
+// SPDX-License-Identifier: MIT
+// cspace-grid: grid search, heuristic audits and MovingAI scenario runs.
+#include <cspace/cspace.hpp>
+
+#include "../common/cli.hpp"
+#include "../common/robot.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <sstream>
+
+namespace {
+
+using namespace cspace;
+
+struct MapOptions {
+  std::string path;
+  std::string cell;  // cell size for .scene maps
+  int connectivity = 8;
+  std::string cost = "octile";
+  bool corner_cutting = false;
+};
+
+void add_map_options(CLI::App& sub, MapOptions& o, bool with_moves) {
+  sub.add_option("MAP", o.path, "map: MovingAI .map, plain ASCII, or a .scene (with --cell)")->required();
+  sub.add_option("--cell", o.cell, "cell size for rasterising a .scene (exact decimal)")
+      ->check(cspace::apps::positive_decimal());
+  if (!with_moves) return;
+  sub.add_option("--connectivity", o.connectivity, "4 or 8")->check(CLI::IsMember({4, 8}));
+  sub.add_option("--cost", o.cost, "uniform (every move 1) or octile (diagonals sqrt 2)")
+      ->check(CLI::IsMember({"uniform", "octile"}));
+  sub.add_flag("--corner-cutting", o.corner_cutting, "allow diagonals past a blocked side cell");
+}
+
+GridMap load_map(const MapOptions& o) {
+  const bool scene = format_from_path(o.path).has_value() && !(o.path.size() >= 4 && o.path.substr(o.path.size() - 4) == ".map");
+  if (scene) {
+    if (o.cell.empty()) throw InvalidArgument("rasterising " + o.path + " needs --cell SIZE");
+    return GridMap::rasterize(read_scene_file(o.path), Decimal::parse(o.cell));
+  }
+  return GridMap::read(o.path);
+}
+
+GridMoves moves_of(const MapOptions& o) { return {o.connectivity, o.cost == "octile", o.corner_cutting}; }
+
+Cell cell_option(const std::vector<int>& xy) { return {xy.at(0), xy.at(1)}; }
+
+std::string cell_text(const Cell& c) { return "(" + std::to_string(c.x) + ", " + std::to_string(c.y) + ")"; }
+
+std::string number(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return buf;
+}
+
+// --- audit -------------------------------------------------------------------------------
+
+std::string audit_row(const HeuristicAudit& a, const std::string& heuristic, const std::string& cost, int connectivity) {
+  char line[400];
+  std::snprintf(line, sizeof line, "%-28s %-8s %2d  %-3s %8zu  %-3s %8zu  worst h-h*: %s h=%s h*=%s\n", heuristic.c_str(),
+                cost.c_str(), connectivity, a.admissible ? "yes" : "NO", a.inadmissible, a.consistent ? "yes" : "NO",
+                a.inconsistent, cell_text(a.worst_cell).c_str(), number(a.worst_h).c_str(), number(a.worst_hstar).c_str());
+  return line;
+}
+
+int run_audit(const MapOptions& o, const std::vector<int>& goal_xy, const std::string& heuristic, bool all, bool json) {
+  const GridMap map = load_map(o);
+  const Cell goal = cell_option(goal_xy);
+  std::vector<std::pair<std::string, GridMoves>> cases;
+  std::vector<std::string> names;
+  if (all) {
+    names = {"zero", "manhattan", "manhattan/2", "chebyshev", "octile", "euclidean", "euclidean/2",
+             "max(chebyshev,manhattan/2)", "max(octile,euclidean)"};
+    for (const char* cost : {"uniform", "octile"}) {
+      for (int k : {4, 8}) cases.push_back({std::string(cost), GridMoves{k, std::string(cost) == "octile", o.corner_cutting}});
+    }
+  } else {
+    names = {heuristic};
+    cases.push_back({o.cost, moves_of(o)});
+  }
+  std::ostringstream out;
+  nlohmann::json rows = nlohmann::json::array();
+  char head[200];
+  std::snprintf(head, sizeof head, "%-28s %-8s %2s  %-3s %8s  %-3s %8s\n", "heuristic", "cost", "k", "adm", "cells",
+                "con", "moves");
+  if (!json) {
+    out << "map: " << o.path << " (" << map.width() << " x " << map.height() << "), goal " << cell_text(goal) << "\n";
+    out << head;
+  }
+  for (const auto& [cost, moves] : cases) {
+    for (const std::string& name : names) {
+      const Heuristic h = Heuristic::parse(name);
+      const HeuristicAudit a = audit(map, moves, goal, h);
+      if (json) {
+        rows.push_back({{"heuristic", h.name()}, {"cost", cost}, {"connectivity", moves.connectivity},
+                        {"reachable", a.reachable}, {"admissible", a.admissible}, {"inadmissible_cells", a.inadmissible},
+                        {"worst", {{"cell", {a.worst_cell.x, a.worst_cell.y}}, {"h", a.worst_h}, {"hstar", a.worst_hstar}}},
+                        {"consistent", a.consistent}, {"inconsistent_moves", a.inconsistent},
+                        {"worst_move", {{"from", {a.worst_from.x, a.worst_from.y}}, {"to", {a.worst_to.x, a.worst_to.y}},
+                                        {"excess", a.worst_excess}}}});
+      } else {
+        out << audit_row(a, h.name(), cost, moves.connectivity);
+      }
+    }
+  }
+  if (json) out << nlohmann::json{{"map", o.path}, {"goal", {goal.x, goal.y}}, {"audits", rows}}.dump(2) << "\n";
+  std::cout << out.str();
+  return 0;
+}
+
+// --- scen --------------------------------------------------------------------------------
+
+int run_scen(const std::string& scen_path, std::string map_path, const std::string& heuristic, bool json) {
+  const std::vector<Scenario> scenarios = parse_scenarios(read_text_file(scen_path), scen_path);
+  if (map_path.empty()) {
+    // The map the scenarios name, looked for beside the .scen file.
+    const std::string named = scenarios.empty() ? std::string() : scenarios.front().map;
+    map_path = (std::filesystem::path(scen_path).parent_path() / std::filesystem::path(named).filename()).string();
+  }
+  const GridMap map = GridMap::read(map_path);
+  check_scenarios(scenarios, map, scen_path, map_path);
+  // The benchmark's rules: octile costs, 8-connected, no corner cutting.
+  GridSearch engine(map, GridMoves{8, true, false});
+  const Heuristic h = Heuristic::parse(heuristic);
+  std::size_t solved = 0, expansions = 0;
+  double seconds = 0;
+  std::vector<std::string> mismatches;
+  for (const Scenario& s : scenarios) {
+    GridPath p;
+    try {
+      p = engine.search(s.start, s.goal, h);
+    } catch (const InvalidArgument& e) {
+      throw ParseError(scen_path, s.line, 1, e.what());
+    }
+    expansions += p.expansions;
+    seconds += p.seconds;
+    const bool ok = p.status == PathStatus::found && std::fabs(p.cost - s.optimal) <= 1e-4;
+    solved += p.status == PathStatus::found;
+    if (!ok) {
+      mismatches.push_back(scen_path + ":" + std::to_string(s.line) + ": " + cell_text(s.start) + " -> " +
+                           cell_text(s.goal) + ": expected " + number(s.optimal) + ", got " +
+                           (p.status == PathStatus::found ? number(p.cost) : std::string("no path")));
+    }
+  }
+  const double rate = seconds > 0 ? static_cast<double>(expansions) / seconds : 0.0;
+  if (json) {
+    std::cout << nlohmann::json{{"scenarios", scenarios.size()}, {"solved", solved}, {"mismatches", mismatches},
+                                {"expansions", expansions}, {"seconds", seconds}, {"expansions_per_second", rate},
+                                {"heuristic", h.name()}, {"map", map_path}}
+                     .dump(2)
+              << "\n";
+  } else {
+    std::cout << "scenarios: " << scenarios.size() << " (" << scen_path << " on " << map_path << ", heuristic "
+              << h.name() << ")\n";
+    std::cout << "solved: " << solved << "\nmismatches: " << mismatches.size() << "\n";
+    for (const std::string& m : mismatches) std::cout << "  " << m << "\n";
+    char line[200];
+    std::snprintf(line, sizeof line, "expansions: %zu\ntime: %.3f ms\nexpansions per second: %.3g\n", expansions,
+                  seconds * 1e3, rate);
+    std::cout << line;
+  }
+  return mismatches.empty() ? 0 : 1;
+}
+
+// --- plan --------------------------------------------------------------------------------
+
+std::string picture(const GridMap& map, const GridSearch& engine, const GridPath& path, const Cell& start,
+                    const Cell& goal) {
+  const double w = map.width(), h = map.height();
+  SvgCanvas canvas(Box2{{0, 0}, {w, h}}, std::min(1200.0, std::max(400.0, 12.0 * w)));
+  // Cell (x, y) spans [x, x+1] x [h-y-1, h-y] in the picture (row 0 at the top).
+  auto square = [&](int x, int y) {
+    const double y0 = h - y - 1;
+    return std::vector<Point2>{{x, y0}, {x + 1.0, y0}, {x + 1.0, y0 + 1}, {double(x), y0 + 1}};
+  };
+  const SvgStyle blocked{"#2c3e50", "none", 0.0, 1.0, ""};
+  const SvgStyle expanded{"#f5b041", "none", 0.0, 0.45, ""};
+  for (int y = 0; y < map.height(); ++y) {
+    for (int x = 0; x < map.width(); ++x) {
+      if (!map.free(x, y)) canvas.polygon(SvgLayer::obstacles, square(x, y), {}, blocked);
+      else if (engine.expanded(x, y)) canvas.polygon(SvgLayer::overlaps, square(x, y), {}, expanded);
+    }
+  }
+  canvas.polygon(SvgLayer::bounds, {{0, 0}, {w, 0}, {w, h}, {0, h}}, {}, SvgStyle{"none", "#333333", 1.5, 1.0, ""});
+  auto centre = [&](const Cell& c) { return Point2(c.x + 0.5, h - c.y - 0.5); };
+  std::vector<Point2> line;
+  for (const Cell& c : path.cells) line.push_back(centre(c));
+  canvas.polyline(SvgLayer::paths, line, SvgStyle{"none", "#27ae60", 2.5, 1.0, ""});
+  canvas.marker(SvgLayer::markers, centre(start), 5.0, SvgStyle{"#27ae60", "white", 1.5, 1.0, ""}, "start");
+  canvas.marker(SvgLayer::markers, centre(goal), 5.0, SvgStyle{"#c0392b", "white", 1.5, 1.0, ""}, "goal");
+  return canvas.str();
+}
+
+int run_plan(const MapOptions& o, const std::vector<int>& start_xy, const std::vector<int>& goal_xy,
+             const std::string& heuristic, const std::string& search, double weight, const std::string& svg, bool json) {
+  const GridMap map = load_map(o);
+  const Cell start = cell_option(start_xy), goal = cell_option(goal_xy);
+  GridSearch engine(map, moves_of(o));
+  const Heuristic h = Heuristic::parse(search == "dijkstra" ? "zero" : heuristic);
+  const GridPath path = engine.search(start, goal, h, search == "wastar" ? weight : 1.0);
+  const std::string picture_text = svg.empty() ? std::string() : picture(map, engine, path, start, goal);
+  std::ostringstream out;
+  const bool found = path.status == PathStatus::found;
+  if (json) {
+    nlohmann::json cells = nlohmann::json::array();
+    for (const Cell& c : path.cells) cells.push_back({c.x, c.y});
+    out << nlohmann::json{{"map", o.path}, {"status", found ? "found" : "no_path"}, {"cost", path.cost},
+                          {"length_cells", path.cells.size()}, {"path", cells}, {"expansions", path.expansions},
+                          {"seconds", path.seconds}, {"heuristic", h.name()}, {"search", search}, {"weight", weight}}
+                .dump(2)
+        << "\n";
+  } else {
+    out << "map: " << o.path << " (" << map.width() << " x " << map.height() << ")\n";
+    if (found) {
+      out << "cost: " << number(path.cost) << "\nlength: " << path.cells.size() << " cells\n";
+    } else {
+      out << "no path\n";
+    }
+    char line[160];
+    std::snprintf(line, sizeof line, "expansions: %zu\ntime: %.3f ms\n", path.expansions, path.seconds * 1e3);
+    out << line;
+  }
+  if (!svg.empty()) write_file_atomically(svg, picture_text);
+  std::cout << out.str();
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"Grid search on occupancy grids: plan a path, audit a heuristic against the true cost-to-go,\n"
+               "or run a MovingAI scenario file and check every optimal length."};
+  app.require_subcommand(1);
+  MapOptions plan_map, audit_map;
+  std::vector<int> start_xy, goal_xy, audit_goal;
+  std::string heuristic = "octile", audit_heuristic = "octile", search = "astar", svg, scen_path, scen_map,
+              scen_heuristic = "octile";
+  double weight = 1.5;
+  bool json = false, all = false;
+
+  auto* plan = app.add_subcommand("plan", "shortest path on a grid");
+  add_map_options(*plan, plan_map, true);
+  plan->add_option("--start", start_xy, "start cell (column, row from the top)")->expected(2)->required();
+  plan->add_option("--goal", goal_xy, "goal cell")->expected(2)->required();
+  plan->add_option("--heuristic", heuristic, "zero, manhattan, chebyshev, octile, euclidean, H/K, max(H1,H2)");
+  plan->add_option("--search", search, "astar, dijkstra or wastar")->check(CLI::IsMember({"astar", "dijkstra", "wastar"}));
+  plan->add_option("--weight", weight, "weight of weighted A* (>= 1)")->check(CLI::Range(1.0, 1e6));
+  plan->add_option("--svg", svg, "draw the map, expanded cells and the path");
+  plan->add_flag("--json", json, "print JSON");
+
+  auto* aud = app.add_subcommand("audit", "is a heuristic admissible and consistent? (against a reverse Dijkstra)");
+  add_map_options(*aud, audit_map, true);
+  aud->add_option("--goal", audit_goal, "goal cell")->expected(2)->required();
+  aud->add_option("--heuristic", audit_heuristic, "the heuristic to audit");
+  aud->add_flag("--all", all, "audit every heuristic under both cost models and both connectivities");
+  aud->add_flag("--json", json, "print JSON");
+
+  auto* scen = app.add_subcommand("scen", "run every problem of a MovingAI .scen file and check its optimal length");
+  scen->add_option("SCEN", scen_path, "scenario file")->required();
+  scen->add_option("--map", scen_map, "the map (default: the one the scenarios name, beside the .scen file)");
+  scen->add_option("--heuristic", scen_heuristic, "heuristic for A* (must be admissible to match)");
+  scen->add_flag("--json", json, "print JSON");
+
+  return cspace::apps::run(app, argc, argv, [&] {
+    if (*plan) return run_plan(plan_map, start_xy, goal_xy, heuristic, search, weight, svg, json);
+    if (*aud) return run_audit(audit_map, audit_goal, audit_heuristic, all, json);
+    return run_scen(scen_path, scen_map, scen_heuristic, json);
+  });
+}
