@@ -19,4 +19,8 @@ add_executable(cspace-grid cspace-grid/main.cpp)
 target_link_libraries(cspace-grid PRIVATE cspace::cspace CLI11::CLI11 nlohmann_json::nlohmann_json)
 cspace_set_warnings(cspace-grid)
 
-install(TARGETS cspace-convert cspace-overlap visgraph cspace-grid RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+add_executable(cspace-bug cspace-bug/main.cpp)
+target_link_libraries(cspace-bug PRIVATE cspace::cspace CLI11::CLI11 nlohmann_json::nlohmann_json)
+cspace_set_warnings(cspace-bug)
+
+install(TARGETS cspace-convert cspace-overlap visgraph cspace-grid cspace-bug RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

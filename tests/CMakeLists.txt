@@ -5,6 +5,7 @@ include(GoogleTest)
 find_program(CSPACE_XMLLINT xmllint REQUIRED)
 
 add_executable(cspace_tests
+  bug/test_bug.cpp
   core/test_exact.cpp
   core/test_polygon.cpp
   core/test_scene.cpp

@@ -119,3 +119,19 @@ cspace_app_test(grid.bad_heuristic --exit 1 --empty-stdout --stderr "unknown nam
   -- ${GRID} plan ${MAI}/arena.map --start 1 11 --goal 20 24 --heuristic taxicab)
 cspace_app_test(grid.bad_connectivity --exit 2 --empty-stdout
   -- ${GRID} plan ${MAI}/arena.map --start 1 11 --goal 20 24 --connectivity 6)
+
+set(BUG $<TARGET_FILE:cspace-bug>)
+cspace_app_test(bug.help --exit 0 --stdout "Usage" --stdout "--algorithm" -- ${BUG} --help)
+cspace_app_test(bug.compare_help --exit 0 --stdout "side by side" -- ${BUG} compare --help)
+cspace_app_test(bug.bug2_u --exit 0 --stdout "Bug 2: reached the goal" --stdout "length 22," --xml u.svg
+  -- ${BUG} ${DATA}/bug-u.scene --algorithm bug2 --svg u.svg)
+cspace_app_test(bug.bug1_u --exit 0 --stdout "length 54," --stdout "H1 (5, 4)  L1 (5, 2)"
+  -- ${BUG} ${DATA}/bug-u.scene --algorithm bug1)
+cspace_app_test(bug.compare_spiral --exit 0 --stdout "shorter: Bug 1" -- ${BUG} compare ${DATA}/bug-spiral.scene)
+cspace_app_test(bug.compare_u --exit 0 --stdout "shorter: Bug 2" -- ${BUG} compare ${DATA}/bug-u.scene)
+cspace_app_test(bug.ring --exit 0 --stdout "no path" -- ${BUG} ${CMAKE_CURRENT_SOURCE_DIR}/../data/ring.scene --algorithm bug1)
+cspace_app_test(bug.json --exit 0 --stdout "\"status\": \"reached\"" -- ${BUG} ${DATA}/env1.scene --json)
+cspace_app_test(bug.start_inside --exit 1 --empty-stdout --absent out.svg --stderr "start (3.5, 4) is inside obstacle 'A'"
+  -- ${BUG} ${DATA}/env1.scene --start 3.5 4 --svg out.svg)
+cspace_app_test(bug.no_goal --exit 2 --empty-stdout --stderr "has no start or goal" -- ${BUG} ${DATA}/l-room.poly)
+cspace_app_test(bug.bad_algorithm --exit 2 --empty-stdout -- ${BUG} ${DATA}/env1.scene --algorithm bug3)

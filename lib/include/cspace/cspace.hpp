@@ -2,6 +2,7 @@
 // Umbrella header: everything in cspace::cspace.
 #pragma once
 
+#include <cspace/bug.hpp>
 #include <cspace/error.hpp>
 #include <cspace/exact.hpp>
 #include <cspace/grid.hpp>

@@ -82,6 +82,29 @@ void validate(const Scene& scene) {
   }
 }
 
+Scene detail::with_workspace(const Scene& scene) {
+  if (scene.bounds || !scene.enclosures.empty()) return scene;
+  Scene s = scene;
+  std::vector<ExactPoint2> points;
+  for (const Obstacle& o : scene.obstacles) {
+    points.insert(points.end(), o.shape.outer.vertices.begin(), o.shape.outer.vertices.end());
+  }
+  if (scene.start) points.push_back(scene.start->position);
+  if (scene.goal) points.push_back(scene.goal->position);
+  if (points.empty()) points.push_back({Decimal(0), Decimal(0)});
+  ExactBox2 box{points[0], points[0]};
+  for (const ExactPoint2& p : points) {
+    box.min.x = std::min(box.min.x, p.x);
+    box.min.y = std::min(box.min.y, p.y);
+    box.max.x = std::max(box.max.x, p.x);
+    box.max.y = std::max(box.max.y, p.y);
+  }
+  box.min = {box.min.x - Decimal(1), box.min.y - Decimal(1)};
+  box.max = {box.max.x + Decimal(1), box.max.y + Decimal(1)};
+  s.bounds = box;
+  return s;
+}
+
 Box2 extent(const Scene& scene) {
   if (scene.bounds) return {scene.bounds->min.approx(), scene.bounds->max.approx()};
   constexpr double kInf = std::numeric_limits<double>::infinity();

@@ -6,6 +6,7 @@
 #include <cspace/visibility_graph.hpp>
 
 #include "detail/region_impl.hpp"
+#include "detail/scene_checks.hpp"
 #include "detail/text.hpp"
 #include "detail/visibility.hpp"
 
@@ -49,31 +50,6 @@ vis::Node make_node(const CPoint& p) {
 }
 
 Point2 approx(const vis::Node& n) { return {CGAL::to_double(n.exact.x()), CGAL::to_double(n.exact.y())}; }
-
-// The scene with a workspace: its own bounds or enclosures, or else the box around its
-// obstacles, start and goal grown by one unit.
-Scene bounded(const Scene& scene) {
-  if (scene.bounds || !scene.enclosures.empty()) return scene;
-  Scene s = scene;
-  std::vector<ExactPoint2> points;
-  for (const Obstacle& o : scene.obstacles) {
-    points.insert(points.end(), o.shape.outer.vertices.begin(), o.shape.outer.vertices.end());
-  }
-  if (scene.start) points.push_back(scene.start->position);
-  if (scene.goal) points.push_back(scene.goal->position);
-  if (points.empty()) points.push_back({Decimal(0), Decimal(0)});
-  ExactBox2 box{points[0], points[0]};
-  for (const ExactPoint2& p : points) {
-    box.min.x = std::min(box.min.x, p.x);
-    box.min.y = std::min(box.min.y, p.y);
-    box.max.x = std::max(box.max.x, p.x);
-    box.max.y = std::max(box.max.y, p.y);
-  }
-  box.min = {box.min.x - Decimal(1), box.min.y - Decimal(1)};
-  box.max = {box.max.x + Decimal(1), box.max.y + Decimal(1)};
-  s.bounds = box;
-  return s;
-}
 
 struct Found {};
 
@@ -266,7 +242,7 @@ VisibilityGraph::VisibilityGraph(const Scene& scene_in, const VisibilityOptions&
     : impl_(std::make_unique<Impl>()) {
   const auto t0 = Clock::now();
   Impl& m = *impl_;
-  m.scene = bounded(scene_in);
+  m.scene = detail::with_workspace(scene_in);
   m.method = options.method;
   m.cspace = options.robot && !options.robot->vertices.empty();
   if (m.cspace) m.robot = *options.robot;

@@ -1,0 +1,175 @@
+// SPDX-License-Identifier: MIT
+// cspace-bug: Bug 1 and Bug 2 for a point robot with a tactile sensor.
+#include <cspace/cspace.hpp>
+
+#include "../common/cli.hpp"
+#include "../common/robot.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <cstdio>
+#include <cstring>
+#include <iostream>
+#include <sstream>
+
+namespace {
+
+using namespace cspace;
+
+struct Options {
+  std::string scene, algorithm = "bug2", svg;
+  std::vector<std::string> start, goal;
+  bool right = false, json = false;
+};
+
+void add_common(CLI::App& app, Options& o) {
+  app.add_option("SCENE", o.scene, "scene file (.scene, .wkt or .poly)")->required();
+  app.add_option("--start", o.start, "start point (default: the scene's)")->expected(2)->type_name("X Y")
+      ->check(cspace::apps::decimal_number());
+  app.add_option("--goal", o.goal, "goal point (default: the scene's)")->expected(2)->type_name("X Y")
+      ->check(cspace::apps::decimal_number());
+  app.add_flag("--right", o.right, "follow boundaries with the obstacle on the right (default: on the left)");
+  app.add_flag("--json", o.json, "print JSON");
+}
+
+std::string point_text(const Point2& p) {
+  char buf[80];
+  std::snprintf(buf, sizeof buf, "(%.10g, %.10g)", p.x(), p.y());
+  return buf;
+}
+
+nlohmann::json to_json(const BugResult& r, const char* name) {
+  auto points = [](const std::vector<Point2>& v) {
+    nlohmann::json a = nlohmann::json::array();
+    for (const Point2& p : v) a.push_back({p.x(), p.y()});
+    return a;
+  };
+  return {{"algorithm", name}, {"status", r.status == PathStatus::found ? "reached" : "no_path"},
+          {"reason", r.reason}, {"length", r.length}, {"trace", points(r.trace)}, {"hits", points(r.hits)},
+          {"leaves", points(r.leaves)}, {"distance", r.distance}, {"perimeters", r.perimeters},
+          {"crossings", r.crossings}, {"bound", r.bound}, {"bound_holds", r.bound_holds}};
+}
+
+std::string text(const BugResult& r, const char* name, bool bug1) {
+  std::ostringstream out;
+  char line[256];
+  out << name << ": " << (r.status == PathStatus::found ? "reached the goal" : "no path: " + r.reason) << "\n";
+  std::snprintf(line, sizeof line, "  length %.10g, D = %.10g, %zu hits, %zu leaves\n", r.length, r.distance,
+                r.hits.size(), r.leaves.size());
+  out << line;
+  for (std::size_t i = 0; i < r.hits.size(); ++i) {
+    out << "  H" << i + 1 << " " << point_text(r.hits[i]);
+    if (i < r.leaves.size()) out << "  L" << i + 1 << " " << point_text(r.leaves[i]);
+    out << "\n";
+  }
+  double sum = 0;
+  for (std::size_t i = 0; i < r.perimeters.size(); ++i) sum += bug1 ? r.perimeters[i] : r.crossings[i] * r.perimeters[i];
+  std::snprintf(line, sizeof line, "  bound %s = %.10g: %s\n", bug1 ? "D + 1.5 sum P_i" : "D + 0.5 sum n_i P_i",
+                r.bound, r.bound_holds ? "holds" : "VIOLATED");
+  out << line;
+  return out.str();
+}
+
+std::string picture(const Scene& scene, const ExactPoint2& start, const ExactPoint2& goal, const BugResult& r) {
+  SvgPalette palette;
+  Scene shown = scene;
+  shown.start.reset();
+  shown.goal.reset();
+  Box2 view = extent(scene);
+  for (const Point2& p : {start.approx(), goal.approx()}) {
+    view.min = view.min.cwiseMin(p);
+    view.max = view.max.cwiseMax(p);
+  }
+  SvgCanvas canvas = draw_scene(shown, palette, view);
+  canvas.segment(SvgLayer::graph_edges, start.approx(), goal.approx(), SvgStyle{"none", "#7f8c8d", 1.2, 1.0, "6 4"});
+  canvas.polyline(SvgLayer::paths, r.trace, palette.path);
+  for (std::size_t i = 0; i < r.hits.size(); ++i) {
+    canvas.marker(SvgLayer::markers, r.hits[i], 4.0, SvgStyle{"#c0392b", "white", 1.0, 1.0, ""}, "H" + std::to_string(i + 1));
+    canvas.label(r.hits[i], "H" + std::to_string(i + 1), 11.0);
+  }
+  for (std::size_t i = 0; i < r.leaves.size(); ++i) {
+    canvas.marker(SvgLayer::markers, r.leaves[i], 4.0, SvgStyle{"#2980b9", "white", 1.0, 1.0, ""}, "L" + std::to_string(i + 1));
+    canvas.label(r.leaves[i] + Point2(0, -0.02 * (view.max.y() - view.min.y())), "L" + std::to_string(i + 1), 11.0);
+  }
+  canvas.marker(SvgLayer::markers, start.approx(), 5.0, palette.start, "start");
+  canvas.label(start.approx(), "start");
+  canvas.marker(SvgLayer::markers, goal.approx(), 5.0, palette.goal, "goal");
+  canvas.label(goal.approx(), "goal");
+  return canvas.str();
+}
+
+// Start and goal from the options or the scene; nullopt (usage error printed) when missing.
+bool endpoints(const Options& o, const Scene& scene, ExactPoint2& start, ExactPoint2& goal) {
+  if (!o.start.empty()) start = cspace::apps::point_option(o.start);
+  else if (scene.start) start = scene.start->position;
+  else return false;
+  if (!o.goal.empty()) goal = cspace::apps::point_option(o.goal);
+  else if (scene.goal) goal = scene.goal->position;
+  else return false;
+  return true;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const bool compare = argc > 1 && std::strcmp(argv[1], "compare") == 0;
+  CLI::App app{compare ? "cspace-bug compare: run Bug 1 and Bug 2 on the same problem and print them side by side."
+                       : "Bug 1 and Bug 2 for a point robot with a tactile sensor among polygonal obstacles\n"
+                         "(merged by exact union): move toward the goal, follow boundaries on contact, leave by the\n"
+                         "algorithm's rule. Prints the trace, hit and leave points and the length bound.\n"
+                         "`cspace-bug compare SCENE` runs both algorithms side by side."};
+  Options o;
+  add_common(app, o);
+  if (!compare) {
+    app.add_option("--algorithm", o.algorithm, "bug1 or bug2")->check(CLI::IsMember({"bug1", "bug2"}));
+    app.add_option("--svg", o.svg, "draw obstacles, the m-line, the trace and the hit and leave points");
+  }
+  return cspace::apps::run(app, compare ? argc - 1 : argc, compare ? argv + 1 : argv, [&] {
+    const Scene scene = read_scene_file(o.scene);
+    ExactPoint2 start, goal;
+    if (!endpoints(o, scene, start, goal)) {
+      std::cerr << "cspace-bug: " << o.scene << " has no start or goal: give --start X Y and --goal X Y\n";
+      return cspace::apps::kExitBadUsage;
+    }
+    const FollowSide side = o.right ? FollowSide::right : FollowSide::left;
+    if (compare) {
+      const BugResult b1 = run_bug(scene, start, goal, {BugAlgorithm::bug1, side});
+      const BugResult b2 = run_bug(scene, start, goal, {BugAlgorithm::bug2, side});
+      if (o.json) {
+        std::cout << nlohmann::json{{"scene", o.scene}, {"bug1", to_json(b1, "bug1")}, {"bug2", to_json(b2, "bug2")}}.dump(2)
+                  << "\n";
+        return 0;
+      }
+      char line[256];
+      std::ostringstream out;
+      out << "scene: " << o.scene << " (following with the obstacle on the " << (o.right ? "right" : "left") << ")\n";
+      std::snprintf(line, sizeof line, "%-22s %-16s %-16s\n", "", "Bug 1", "Bug 2");
+      out << line;
+      auto row = [&](const char* what, const std::string& a, const std::string& b) {
+        std::snprintf(line, sizeof line, "%-22s %-16s %-16s\n", what, a.c_str(), b.c_str());
+        out << line;
+      };
+      auto num = [](double v) {
+        char buf[32];
+        std::snprintf(buf, sizeof buf, "%.6g", v);
+        return std::string(buf);
+      };
+      row("result", b1.status == PathStatus::found ? "reached" : "no path", b2.status == PathStatus::found ? "reached" : "no path");
+      row("length", num(b1.length), num(b2.length));
+      row("hits", std::to_string(b1.hits.size()), std::to_string(b2.hits.size()));
+      row("bound", num(b1.bound), num(b2.bound));
+      row("bound holds", b1.bound_holds ? "yes" : "NO", b2.bound_holds ? "yes" : "NO");
+      row("start-goal distance", num(b1.distance), num(b2.distance));
+      const char* shorter = b1.length < b2.length ? "Bug 1" : (b2.length < b1.length ? "Bug 2" : "neither");
+      out << "shorter: " << shorter << "\n";
+      std::cout << out.str();
+      return 0;
+    }
+    const bool bug1 = o.algorithm == "bug1";
+    const BugResult r = run_bug(scene, start, goal, {bug1 ? BugAlgorithm::bug1 : BugAlgorithm::bug2, side});
+    const std::string report = o.json ? to_json(r, bug1 ? "bug1" : "bug2").dump(2) + "\n" : text(r, bug1 ? "Bug 1" : "Bug 2", bug1);
+    if (!o.svg.empty()) write_file_atomically(o.svg, picture(scene, start, goal, r));
+    std::cout << report;
+    return 0;
+  });
+}
