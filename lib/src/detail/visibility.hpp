@@ -91,7 +91,7 @@ class Geometry {
 };
 
 /// Fills every node's `turns` from its wedges (call once the nodes are complete).
-void compute_turns(std::vector<Node>& nodes, const std::vector<Node>& all_nodes_for_lookup);
+void compute_turns(std::vector<Node>& nodes);
 
 /// Does segment p-q stay in the closed free region? O(n): the test oracle.
 bool visible_naive(const Geometry& g, int p, int q);

@@ -78,16 +78,19 @@ bool Geometry::enters_exterior(int v, int toward) const {
   return false;
 }
 
-void compute_turns(std::vector<Node>& nodes, const std::vector<Node>& lookup) {
-  const std::vector<Node> none;
-  const std::vector<Edge> no_edges;
-  const Geometry g(lookup, no_edges, none);
-  for (std::size_t v = 0; v < nodes.size(); ++v) {
-    nodes[v].turns.clear();
-    for (const auto& [prev, next] : nodes[v].wedges) {
-      nodes[v].turns.push_back(static_cast<signed char>(g.orientation(static_cast<int>(v), prev, next)));
+void compute_turns(std::vector<Node>& nodes) {
+  std::vector<std::vector<signed char>> turns(nodes.size());
+  {
+    const std::vector<Node> none;
+    const std::vector<Edge> no_edges;
+    const Geometry g(nodes, no_edges, none);
+    for (std::size_t v = 0; v < nodes.size(); ++v) {
+      for (const auto& [prev, next] : nodes[v].wedges) {
+        turns[v].push_back(static_cast<signed char>(g.orientation(static_cast<int>(v), prev, next)));
+      }
     }
   }
+  for (std::size_t v = 0; v < nodes.size(); ++v) nodes[v].turns = std::move(turns[v]);
 }
 
 bool Geometry::is_convex_corner(int v) const {
@@ -377,9 +380,11 @@ void sweep_visibility(const Geometry& g, int p, const std::vector<char>& exclude
   thread_local Scratch scratch;
   std::vector<int>& targets = scratch.targets;
   targets.clear();
+  // Boundary vertices are distinct points, so only query points can coincide with p.
+  const bool may_coincide = p >= g.base_size() || g.size() > g.base_size();
   for (int w = 0; w < n; ++w) {
     visible[static_cast<std::size_t>(w)] = 0;
-    if (g.compare_xy(w, p) == 0) {
+    if (w == p || (may_coincide && g.compare_xy(w, p) == 0)) {
       visible[static_cast<std::size_t>(w)] = w != p;  // the same point sees itself
       continue;
     }

@@ -133,10 +133,7 @@ void VisibilityGraph::Impl::extract_boundary() {
     add_ring(p.outer_boundary());  // counter-clockwise: the region on the left
     for (auto h = p.holes_begin(); h != p.holes_end(); ++h) add_ring(*h);  // clockwise
   }
-  {
-    const std::vector<vis::Node> copy = nodes;
-    vis::compute_turns(nodes, copy);
-  }
+  vis::compute_turns(nodes);
 }
 
 void VisibilityGraph::Impl::find_edges() {
