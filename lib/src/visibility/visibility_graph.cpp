@@ -53,17 +53,10 @@ Point2 approx(const vis::Node& n) { return {CGAL::to_double(n.exact.x()), CGAL::
 
 struct Found {};
 
-// Stops the search when the goal is settled, and counts settled vertices.
-struct StopAtGoal : boost::default_dijkstra_visitor {
-  std::size_t goal;
-  std::size_t* settled;
-  void examine_vertex(std::size_t v, const Graph&) const {
-    ++*settled;
-    if (v == goal) throw Found{};
-  }
-};
-
-struct StopAtGoalAstar : boost::default_astar_visitor {
+// Stops the search when the goal is settled, and counts settled vertices (for Dijkstra's and
+// A*'s visitor interfaces alike).
+template <class Base>
+struct StopAtGoal : Base {
   std::size_t goal;
   std::size_t* settled;
   void examine_vertex(std::size_t v, const Graph&) const {
@@ -326,12 +319,12 @@ ShortestPath VisibilityGraph::shortest_path(const ExactPoint2& start, const Exac
   bool reached = false;
   try {
     if (search == SearchAlgorithm::dijkstra) {
-      StopAtGoal visitor;
+      StopAtGoal<boost::default_dijkstra_visitor> visitor;
       visitor.goal = t;
       visitor.settled = &result.settled;
       boost::dijkstra_shortest_paths(m.graph, s, boost::predecessor_map(pred_map).distance_map(dist_map).visitor(visitor));
     } else {
-      StopAtGoalAstar visitor;
+      StopAtGoal<boost::default_astar_visitor> visitor;
       visitor.goal = t;
       visitor.settled = &result.settled;
       std::vector<double> cost(total, std::numeric_limits<double>::infinity());
