@@ -135,3 +135,8 @@ cspace_app_test(bug.start_inside --exit 1 --empty-stdout --absent out.svg --stde
   -- ${BUG} ${DATA}/env1.scene --start 3.5 4 --svg out.svg)
 cspace_app_test(bug.no_goal --exit 2 --empty-stdout --stderr "has no start or goal" -- ${BUG} ${DATA}/l-room.poly)
 cspace_app_test(bug.bad_algorithm --exit 2 --empty-stdout -- ${BUG} ${DATA}/env1.scene --algorithm bug3)
+
+# Every app on every bad input file.
+add_test(NAME app.bad_inputs
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check-bad-inputs.sh ${BAD} $<TARGET_FILE_DIR:cspace-convert>
+          ${PROJECT_SOURCE_DIR}/tests/data/movingai/arena.map ${WORK}/bad_inputs)

@@ -24,7 +24,7 @@ using Point2 = Eigen::Vector2d;
 /// kernel without rounding. `to_double()` gives the nearest double (round-to-nearest-even).
 ///
 /// Limits: the magnitude must be finite as a double (|x| < 1.8e308) and the decimal exponent
-/// of the text must lie within ±100000; parse() rejects anything else with InvalidArgument.
+/// of the text must lie within ±1000; parse() rejects anything else with InvalidArgument.
 class CSPACE_EXPORT Decimal {
  public:
   /// Zero.

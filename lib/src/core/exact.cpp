@@ -19,8 +19,8 @@ namespace cspace {
 namespace {
 
 // Limits that keep a hostile input from asking for a 10^(10^9) intermediate.
-constexpr long kMaxTextExponent = 100000;
-constexpr long kMaxExponent = 1000000;
+constexpr long kMaxTextExponent = 1000;
+constexpr long kMaxExponent = 100000;
 
 using detail::quoted;
 
