@@ -173,7 +173,9 @@ TEST(HeuristicAudit, WriteUpFactsHoldOnEmptyGridAndArena) {
   const GridMap empty(12, 12);
   const GridMap arena = GridMap::read(kMovingAi + "/arena.map");
   const GridMoves uniform8{8, false, false}, octile8{8, true, false};
-  for (const auto& [map, goal] : {std::pair{&empty, Cell{5, 7}}, std::pair{&arena, Cell{24, 24}}}) {
+  for (const auto& [map_ptr, goal_cell] : {std::pair{&empty, Cell{5, 7}}, std::pair{&arena, Cell{24, 24}}}) {
+    const GridMap* map = map_ptr;
+    const Cell goal = goal_cell;
     auto check = [&](const char* h, const GridMoves& moves) { return audit(*map, moves, goal, Heuristic::parse(h)); };
     const HeuristicAudit cheb = check("chebyshev", uniform8);
     EXPECT_TRUE(cheb.admissible && cheb.consistent);
