@@ -12,3 +12,16 @@ cspace_build() {
     { cat "$dir.configure.log"; return 1; }
   cmake --build "$dir" -j2
 }
+
+# cspace_build_sanitized: clang with AddressSanitizer and UndefinedBehaviorSanitizer (and the
+# coverage hooks libFuzzer needs) into build-sanitize/. The vptr check is off: CGAL's
+# In_place_list iterators downcast list nodes in a way it reports (inside CGAL, not cspace).
+cspace_build_sanitized() {
+  mkdir -p "$CSPACE_ROOT/build-sanitize"
+  local flags="-fsanitize=address,undefined,fuzzer-no-link -fno-sanitize=vptr -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
+  CSPACE_BUILD_TYPE=Debug cspace_build "$CSPACE_ROOT/build-sanitize" \
+    -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \
+    -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" \
+    -DCMAKE_SHARED_LINKER_FLAGS="-fsanitize=address,undefined" \
+    -DCSPACE_BUILD_BENCHMARKS=OFF -DCSPACE_BUILD_FUZZERS=ON -DCSPACE_PACKAGE_TEST=OFF "$@"
+}
