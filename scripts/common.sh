@@ -19,7 +19,7 @@ cspace_build() {
 cspace_build_sanitized() {
   mkdir -p "$CSPACE_ROOT/build-sanitize"
   local flags="-fsanitize=address,undefined,fuzzer-no-link -fno-sanitize=vptr -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
-  CSPACE_BUILD_TYPE=Debug cspace_build "$CSPACE_ROOT/build-sanitize" \
+  CSPACE_BUILD_TYPE=RelWithDebInfo cspace_build "$CSPACE_ROOT/build-sanitize" \
     -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \
     -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" \
     -DCMAKE_SHARED_LINKER_FLAGS="-fsanitize=address,undefined" \
