@@ -1,8 +1,13 @@
 # SPDX-License-Identifier: MIT
 # libFuzzer targets (clang only; the whole build carries -fsanitize=fuzzer-no-link, see
 # scripts/test --sanitize and scripts/fuzz).
-foreach(reader scene wkt poly map scen)
-  add_executable(fuzz_${reader} fuzz_${reader}.cpp)
-  target_link_libraries(fuzz_${reader} PRIVATE cspace::cspace)
-  target_link_options(fuzz_${reader} PRIVATE -fsanitize=fuzzer)
+foreach(format scene wkt poly)
+  add_executable(fuzz_${format} fuzz_scene_format.cpp)
+  target_compile_definitions(fuzz_${format} PRIVATE CSPACE_FUZZ_FORMAT=${format})
+endforeach()
+add_executable(fuzz_map fuzz_map.cpp)
+add_executable(fuzz_scen fuzz_scen.cpp)
+foreach(target fuzz_scene fuzz_wkt fuzz_poly fuzz_map fuzz_scen)
+  target_link_libraries(${target} PRIVATE cspace::cspace)
+  target_link_options(${target} PRIVATE -fsanitize=fuzzer)
 endforeach()

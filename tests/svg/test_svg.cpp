@@ -14,7 +14,9 @@ namespace {
 
 // xmllint --noout exits 0 only for well-formed XML.
 bool well_formed(const std::string& svg) {
-  const std::string path = testing::TempDir() + "/cspace_test.svg";
+  // One file per test: ctest runs the tests of this suite in parallel.
+  const std::string path = testing::TempDir() + "/cspace_" +
+                           testing::UnitTest::GetInstance()->current_test_info()->name() + ".svg";
   std::ofstream(path) << svg;
   const std::string command = std::string(CSPACE_XMLLINT) + " --noout " + path + " 2>/dev/null";
   return std::system(command.c_str()) == 0;

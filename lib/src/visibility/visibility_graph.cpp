@@ -89,7 +89,8 @@ struct VisibilityGraph::Impl {
   std::vector<vis::Edge> boundary;
   std::vector<int> graph_vertex;  // node -> graph vertex, -1 when not in the graph
   std::vector<int> graph_node;    // graph vertex -> node
-  std::vector<Point2> points;     // graph vertex positions, then start and goal
+  std::vector<Point2> vertex_points;  // graph vertex positions
+  mutable std::vector<Point2> points; // the same, then the current query's start and goal
   std::vector<std::pair<std::size_t, std::size_t>> edges;
   double build_seconds = 0.0, visibility_seconds = 0.0;
   mutable Graph graph;            // graph vertices, then two slots for start and goal
@@ -243,7 +244,8 @@ VisibilityGraph::VisibilityGraph(const Scene& scene_in, const VisibilityOptions&
   m.free = free_space(m.scene, m.robot, m.theta);
   m.extract_boundary();
   m.find_edges();
-  for (int v : m.graph_node) m.points.push_back(approx(m.nodes[static_cast<std::size_t>(v)]));
+  for (int v : m.graph_node) m.vertex_points.push_back(approx(m.nodes[static_cast<std::size_t>(v)]));
+  m.points = m.vertex_points;
   const std::size_t n = m.graph_node.size();
   m.graph = Graph(n + 2);
   for (const auto& [u, v] : m.edges) boost::add_edge(u, v, (m.points[u] - m.points[v]).norm(), m.graph);
@@ -257,11 +259,7 @@ VisibilityGraph& VisibilityGraph::operator=(VisibilityGraph&&) noexcept = defaul
 
 std::size_t VisibilityGraph::vertex_count() const { return impl_->graph_node.size(); }
 std::size_t VisibilityGraph::edge_count() const { return impl_->edges.size(); }
-const std::vector<Point2>& VisibilityGraph::vertices() const {
-  static thread_local std::vector<Point2> view;
-  view.assign(impl_->points.begin(), impl_->points.begin() + static_cast<std::ptrdiff_t>(impl_->graph_node.size()));
-  return view;
-}
+const std::vector<Point2>& VisibilityGraph::vertices() const { return impl_->vertex_points; }
 const std::vector<std::pair<std::size_t, std::size_t>>& VisibilityGraph::edges() const { return impl_->edges; }
 const Region& VisibilityGraph::free_region() const { return impl_->free; }
 double VisibilityGraph::build_seconds() const { return impl_->build_seconds; }
@@ -286,7 +284,7 @@ ShortestPath VisibilityGraph::shortest_path(const ExactPoint2& start, const Exac
   const std::size_t s = n, t = n + 1;
   boost::clear_vertex(s, m.graph);
   boost::clear_vertex(t, m.graph);
-  std::vector<Point2>& points = const_cast<std::vector<Point2>&>(m.points);
+  std::vector<Point2>& points = m.points;
   points[s] = start.approx();
   points[t] = goal.approx();
   {
