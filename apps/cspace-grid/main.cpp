@@ -37,8 +37,8 @@ void add_map_options(CLI::App& sub, MapOptions& o, bool with_moves) {
 }
 
 GridMap load_map(const MapOptions& o) {
-  const bool scene = format_from_path(o.path).has_value() && !(o.path.size() >= 4 && o.path.substr(o.path.size() - 4) == ".map");
-  if (scene) {
+  // .scene, .wkt and .poly are scenes to rasterise; everything else is a grid file.
+  if (format_from_path(o.path)) {
     if (o.cell.empty()) throw InvalidArgument("rasterising " + o.path + " needs --cell SIZE");
     return GridMap::rasterize(read_scene_file(o.path), Decimal::parse(o.cell));
   }

@@ -305,7 +305,7 @@ class Run {
     c.edge = c.forward ? (c.edge + 1) % n : (c.edge + n - 1) % n;
   }
 
-  // Is x on the piece (c.at, end]? Returns its distance order key (squared distance from c.at).
+  // Is x on the piece (from, end], the start excluded?
   static bool on_piece(const CPoint& from, const CPoint& end, const CPoint& x) {
     if (x == from) return false;
     return x == end || (CGAL::collinear(from, x, end) && CGAL::collinear_are_strictly_ordered_along_line(from, x, end));
@@ -321,7 +321,7 @@ class Run {
     for (std::size_t steps = 0;; ++steps) {
       if (steps > 4 * w_.rings()[c.ring].size() + 4) return fail_leave("lost the way round the obstacle");
       const CPoint end = edge_end(c);
-      const bool closes = steps > 0 ? on_piece(c.at, end, h) : false;
+      const bool closes = on_piece(c.at, end, h);  // never on the first piece: it starts at h
       const CPoint stop = closes ? h : end;
       // The point of this piece closest to the goal (it may lie inside the edge).
       const CSegment piece(c.at, stop);
