@@ -62,6 +62,25 @@ class Geometry {
     double x, y;
   };
   const XY& xy(int i) const { return xy_[static_cast<std::size_t>(i)]; }
+  /// Side of point k against the line of boundary edge e: orientation(a, b, k) (exact). Reads
+  /// one compact copy of the edge's coordinates, so sweeps that test many edges stay in cache.
+  int side(int e, int k) const {
+    const EdgeXY& s = edge_xy_[static_cast<std::size_t>(e)];
+    const XY& c = xy_[static_cast<std::size_t>(k)];
+    const double d = (s.bx - s.ax) * (c.y - s.ay) - (s.by - s.ay) * (c.x - s.ax);
+    if (d > orientation_bound_) return 1;
+    if (d < -orientation_bound_) return -1;
+    const Edge& edge = edges_[static_cast<std::size_t>(e)];
+    if (k == edge.a || k == edge.b) return 0;
+    return exact_orientation(node(edge.a), node(edge.b), node(k));
+  }
+  /// A boundary edge at a vertex, with its other endpoint.
+  struct Incidence {
+    int edge, other;
+  };
+  /// The boundary edges with v as an endpoint (a compact copy of `Node::edges`).
+  const Incidence* incident_begin(int v) const { return incidence_.data() + incidence_start_[static_cast<std::size_t>(v)]; }
+  const Incidence* incident_end(int v) const { return incidence_.data() + incidence_start_[static_cast<std::size_t>(v) + 1]; }
   /// Sign of the lexicographic (x, then y) comparison of two points (exact).
   int compare_xy(int i, int j) const;
   /// True when v lies strictly between p and q on the segment pq.
@@ -82,7 +101,13 @@ class Geometry {
   const std::vector<Node>& base_;
   const std::vector<Edge>& edges_;
   const std::vector<Node>& extra_;
+  struct EdgeXY {
+    double ax, ay, bx, by;
+  };
   std::vector<XY> xy_;
+  std::vector<EdgeXY> edge_xy_;
+  std::vector<Incidence> incidence_;
+  std::vector<std::size_t> incidence_start_;
   const Node* base_data_;
   const Node* extra_data_;
   int base_count_;

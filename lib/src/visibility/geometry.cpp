@@ -29,6 +29,25 @@ Geometry::Geometry(const std::vector<Node>& base, const std::vector<Edge>& edges
       xy_.push_back({n.x, n.y});
     }
   }
+  edge_xy_.reserve(edges.size());
+  for (const Edge& edge : edges) {
+    edge_xy_.push_back({xy_[static_cast<std::size_t>(edge.a)].x, xy_[static_cast<std::size_t>(edge.a)].y,
+                        xy_[static_cast<std::size_t>(edge.b)].x, xy_[static_cast<std::size_t>(edge.b)].y});
+  }
+  incidence_start_.reserve(xy_.size() + 1);
+  incidence_start_.push_back(0);
+  for (int v = 0; v < static_cast<int>(xy_.size()); ++v) {
+    // A geometry without edges (compute_turns needs only the points) has no incidences.
+    if (edges.empty()) {
+      incidence_start_.push_back(0);
+      continue;
+    }
+    for (int e : node(v).edges) {
+      const Edge& edge = edges[static_cast<std::size_t>(e)];
+      incidence_.push_back({e, edge.a == v ? edge.b : edge.a});
+    }
+    incidence_start_.push_back(incidence_.size());
+  }
   const double e = 2 * err + 4 * kU * m;
   const double d = 2 * m + e;
   orientation_bound_ = 2 * (4 * e * d + 8 * kU * d * d);  // twice, for safety
@@ -270,10 +289,7 @@ class ArcSweep {
 
   int p_side(int e) {
     signed char& s = side_of_p_[static_cast<std::size_t>(e)];
-    if (s == 2) {
-      const Edge& edge = g_.edges()[static_cast<std::size_t>(e)];
-      s = static_cast<signed char>(g_.orientation(edge.a, edge.b, p_));
-    }
+    if (s == 2) s = static_cast<signed char>(g_.side(e, p_));
     return s;
   }
 
@@ -283,10 +299,10 @@ class ArcSweep {
     if (e1 == e2) return false;
     const Edge& s = g_.edges()[static_cast<std::size_t>(e1)];
     const Edge& t = g_.edges()[static_cast<std::size_t>(e2)];
-    const int ta = g_.orientation(s.a, s.b, t.a), tb = g_.orientation(s.a, s.b, t.b);
+    const int ta = g_.side(e1, t.a), tb = g_.side(e1, t.b);
     if (ta == 0 && tb == 0) return e1 < e2;  // collinear edges are never active together
     if (ta * tb >= 0) return (ta != 0 ? ta : tb) != p_side(e1);  // t beyond s's line
-    const int sa = g_.orientation(t.a, t.b, s.a), sb = g_.orientation(t.a, t.b, s.b);
+    const int sa = g_.side(e2, s.a), sb = g_.side(e2, s.b);
     return (sa != 0 ? sa : sb) == p_side(e2);  // s on p's side of t's line
   }
 
@@ -299,8 +315,7 @@ class ArcSweep {
   // first; only edges through w (starting there in the same event) need the painter's test.
   void insert_at(int e, int w) {
     auto it = std::partition_point(active_.begin(), active_.end(), [&](int f) {
-      const Edge& edge = g_.edges()[static_cast<std::size_t>(f)];
-      const int o = g_.orientation(edge.a, edge.b, w);
+      const int o = g_.side(f, w);
       return o == 0 ? in_front(f, e) : o != p_side(f);
     });
     active_.insert(it, e);
@@ -312,47 +327,62 @@ class ArcSweep {
   }
 
   void decide(int w, int previous) {
-    bool seen = !g_.enters_exterior(w, p_) && (in_free_directions_ || !g_.enters_exterior(p_, w));
-    // The segment starts at p, or at the previous point when that lies on the segment.
-    int from = p_;
-    if (seen && previous >= 0 && g_.strictly_between(p_, previous, w)) {
-      from = previous;
-      seen = visible_[static_cast<std::size_t>(previous)] && !g_.enters_exterior(previous, w);
-    }
-    if (seen) {
-      for (int e : active_) {
-        const Edge& edge = g_.edges()[static_cast<std::size_t>(e)];
-        const int side_p = p_side(e);
-        const int side_w = g_.orientation(edge.a, edge.b, w);
-        if (side_w == side_p) break;  // meets the ray beyond w, as does every later edge
-        if (side_w == 0) continue;    // passes through w
-        if (from == p_ || g_.orientation(edge.a, edge.b, from) == side_p) {
-          seen = false;  // crosses the segment between `from` and w
-          break;
-        }
-      }
-    }
-    visible_[static_cast<std::size_t>(w)] = seen;
+    visible_[static_cast<std::size_t>(w)] = sees(w, previous);
   }
 
-  // The ray moves past w: edges ending at w leave, then edges starting at w enter.
+  // The tests are independent, so the cheap one that rejects most targets (an active edge in
+  // front of w) runs before the wedge tests.
+  bool sees(int w, int previous) {
+    // The segment starts at p, or at the previous point when that lies on the segment.
+    const bool after_previous = previous >= 0 && g_.strictly_between(p_, previous, w);
+    if (after_previous && !visible_[static_cast<std::size_t>(previous)]) return false;
+    const int from = after_previous ? previous : p_;
+    for (int e : active_) {
+      const int side_p = p_side(e);
+      const int side_w = g_.side(e, w);
+      if (side_w == side_p) break;  // meets the ray beyond w, as does every later edge
+      if (side_w == 0) continue;    // passes through w
+      if (from == p_ || g_.side(e, from) == side_p) return false;  // crosses from..w
+    }
+    if (g_.enters_exterior(w, p_)) return false;
+    if (!in_free_directions_ && g_.enters_exterior(p_, w)) return false;
+    return !after_previous || !g_.enters_exterior(previous, w);
+  }
+
+  // The ray moves past w: edges ending at w leave, then edges starting at w enter. Only edges
+  // with w as an endpoint pass through w, so when one edge ends and one starts there (a chain
+  // of the boundary going on), the new edge takes the old one's place in the order.
   void advance_past(int w) {
-    const std::vector<int>& incident = g_.node(w).edges;
+    const Geometry::Incidence* begin = g_.incident_begin(w);
+    const Geometry::Incidence* end = g_.incident_end(w);
     int turns[8];
-    const std::size_t cached = std::min<std::size_t>(incident.size(), 8);
-    for (std::size_t k = 0; k < incident.size(); ++k) {
-      const int e = incident[k];
+    const std::ptrdiff_t count = end - begin;
+    const bool cached = count <= 8;
+    int ending = -1, starting = -1, ends = 0, starts = 0;
+    for (std::ptrdiff_t k = 0; k < count; ++k) {
+      const int e = begin[k].edge;
       if (excluded_[static_cast<std::size_t>(e)]) continue;
-      const Edge& edge = g_.edges()[static_cast<std::size_t>(e)];
-      const int o = g_.orientation(p_, w, edge.a == w ? edge.b : edge.a);
-      if (k < cached) turns[k] = o;
+      const int o = g_.orientation(p_, w, begin[k].other);
+      if (cached) turns[k] = o;
+      if (o < 0 && is_active_[static_cast<std::size_t>(e)]) ending = e, ++ends;
+      if (o > 0 && !is_active_[static_cast<std::size_t>(e)]) starting = e, ++starts;
+    }
+    if (ends == 1 && starts == 1) {
+      *std::find(active_.begin(), active_.end(), ending) = starting;
+      is_active_[static_cast<std::size_t>(ending)] = 0;
+      is_active_[static_cast<std::size_t>(starting)] = 1;
+      return;
+    }
+    for (std::ptrdiff_t k = 0; k < count; ++k) {
+      const int e = begin[k].edge;
+      if (excluded_[static_cast<std::size_t>(e)]) continue;
+      const int o = cached ? turns[k] : g_.orientation(p_, w, begin[k].other);
       if (o < 0 && is_active_[static_cast<std::size_t>(e)]) erase(e);
     }
-    for (std::size_t k = 0; k < incident.size(); ++k) {
-      const int e = incident[k];
+    for (std::ptrdiff_t k = 0; k < count; ++k) {
+      const int e = begin[k].edge;
       if (excluded_[static_cast<std::size_t>(e)]) continue;
-      const Edge& edge = g_.edges()[static_cast<std::size_t>(e)];
-      const int o = k < cached ? turns[k] : g_.orientation(p_, w, edge.a == w ? edge.b : edge.a);
+      const int o = cached ? turns[k] : g_.orientation(p_, w, begin[k].other);
       if (o > 0 && !is_active_[static_cast<std::size_t>(e)]) insert_at(e, w);
     }
   }
