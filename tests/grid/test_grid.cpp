@@ -1,7 +1,10 @@
 // SPDX-License-Identifier: MIT
 #include <cspace/error.hpp>
 #include <cspace/grid.hpp>
+#include <cspace/region.hpp>
 #include <cspace/scene_io.hpp>
+
+#include "cspace/random_polygons.hpp"
 
 #include <gtest/gtest.h>
 
@@ -78,6 +81,57 @@ TEST(GridMap, RasterizesExactly) {
   // Decimal cell sizes stay exact: 0.1-wide cells over [0, 0.3] are 3, not 4.
   EXPECT_EQ(GridMap::rasterize(parse_scene("bounds 0 0 0.3 0.1\n"), Decimal::parse("0.1")).width(), 3);
   EXPECT_THROW(GridMap::rasterize(parse_scene("rect A 0 0 1 1\n"), Decimal(1)), InvalidArgument);
+}
+
+// The oracle: one exact polygon test per cell (what rasterize did before its scanline version).
+GridMap rasterize_per_cell(const Scene& scene, const Decimal& cell_size, int w, int h) {
+  GridMap map(w, h);
+  const ExactBox2& b = *scene.bounds;
+  for (const Obstacle& o : scene.obstacles) {
+    const Region obstacle(o.shape);
+    for (int y = 0; y < h; ++y) {
+      for (int x = 0; x < w; ++x) {
+        const ExactBox2 cell{{b.min.x + Decimal(x) * cell_size, b.max.y - Decimal(y + 1) * cell_size},
+                             {b.min.x + Decimal(x + 1) * cell_size, b.max.y - Decimal(y) * cell_size}};
+        if (relate(Region::box(cell), obstacle).contact == Contact::overlapping) map.set_blocked(x, y, true);
+      }
+    }
+  }
+  return map;
+}
+
+TEST(GridMap, RasterizeMatchesPerCellOracle) {
+  // Coordinates on a 0.1 or 0.5 lattice and cell sizes 0.5 and 1 put edges along grid lines,
+  // vertices on grid corners and cell centres, and boundaries through centres: the cases the
+  // scanline has to decide exactly. Obstacles may overlap and have holes; some reach past the
+  // bounds.
+  std::mt19937_64 rng(2024);
+  std::uniform_int_distribution<int> half_units(-2, 17);
+  int blocked_cells = 0;
+  for (int trial = 0; trial < 150; ++trial) {
+    Scene scene;
+    scene.bounds = ExactBox2{{Decimal(0), Decimal(0)}, {Decimal(8), Decimal(6)}};
+    const Decimal cell = trial % 3 == 0 ? Decimal(1) : (trial % 3 == 1 ? Decimal::parse("0.5") : Decimal::parse("0.7"));
+    for (int k = 0; k < 2; ++k) {
+      std::uniform_real_distribution<double> at(0.5, 7.5);
+      Polygon star = test::random_star(rng, at(rng), at(rng) * 0.75, 7, 0.4, 2.0);
+      for (ExactPoint2& v : star.vertices) v = {test::decimal(v.x.to_double(), 1), test::decimal(v.y.to_double(), 1)};
+      if (!find_defect(star)) scene.obstacles.push_back({"S" + std::to_string(k), {star, {}}});
+    }
+    auto half = [&] { return Decimal(half_units(rng)) * Decimal::parse("0.5"); };
+    const Decimal x = half(), y = half();
+    const Decimal w = Decimal(1 + trial % 4), h = Decimal(1 + trial % 3);
+    PolygonWithHoles framed{make_rectangle(x, y, w + Decimal(1), h + Decimal(1)), {}};
+    if (trial % 2 == 0) framed.holes.push_back(make_rectangle(x + Decimal::parse("0.5"), y + Decimal::parse("0.5"), w, h));
+    scene.obstacles.push_back({"R", framed});
+    const GridMap fast = GridMap::rasterize(scene, cell);
+    const GridMap slow = rasterize_per_cell(scene, cell, fast.width(), fast.height());
+    ASSERT_EQ(fast.to_ascii(), slow.to_ascii()) << "trial " << trial << "\n" << format_scene(scene);
+    for (int yy = 0; yy < fast.height(); ++yy) {
+      for (int xx = 0; xx < fast.width(); ++xx) blocked_cells += !fast.free(xx, yy);
+    }
+  }
+  EXPECT_GT(blocked_cells, 1000);  // the scenes are not trivially empty
 }
 
 TEST(Heuristic, ParsesNamesAndEvaluates) {

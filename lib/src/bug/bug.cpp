@@ -56,7 +56,7 @@ class World {
     // Obstacles, for the bounds: the connected pieces of the outside of the free region (an
     // obstacle touching the bounds is one piece with everything beyond them). Each ring bounds
     // exactly one piece; its perimeter is the length of all its rings.
-    if (rings_.empty()) return;
+    if (rings_.empty() || rings_apart()) return;
     CGAL::Bbox_2 box = rings_.front().v.front().bbox();
     for (const Ring& r : rings_) {
       for (const CPoint& v : r.v) box += v.bbox();
@@ -83,6 +83,28 @@ class World {
   }
 
   const std::vector<Ring>& rings() const { return rings_; }
+
+  // The common case without a Boolean operation (CGAL's difference is slow for a hole with very
+  // many concavities): a free region of one polygon whose rings share no point. The rings of a
+  // region meet only at vertices of both (its polygons come from an arrangement, or have disjoint
+  // holes), so then the outside has one piece beyond the outer boundary and one inside each hole.
+  bool rings_apart() {
+    if (free_.impl().polygons.size() != 1) return false;
+    std::vector<std::pair<const CPoint*, std::size_t>> points;
+    for (std::size_t r = 0; r < rings_.size(); ++r) {
+      for (const CPoint& v : rings_[r].v) points.emplace_back(&v, r);
+    }
+    std::sort(points.begin(), points.end(), [](const auto& a, const auto& b) { return CGAL::compare_xy(*a.first, *b.first) == CGAL::SMALLER; });
+    for (std::size_t i = 1; i < points.size(); ++i) {
+      if (*points[i].first == *points[i - 1].first) return false;
+    }
+    obstacle_perimeters_.clear();
+    for (std::size_t r = 0; r < rings_.size(); ++r) {
+      rings_[r].obstacle = r;
+      obstacle_perimeters_.push_back(rings_[r].perimeter);
+    }
+    return true;
+  }
   double obstacle_perimeter(std::size_t k) const { return obstacle_perimeters_[k]; }
 
   // In the closed free region?

@@ -223,9 +223,9 @@ std::optional<Region> box_with_disjoint_holes(const CPolygon& box, const std::ve
       polygons.push_back(&p.outer_boundary());
     }
   }
-  using SegmentBox = CGAL::Box_intersection_d::Box_with_info_d<double, 2, std::pair<std::size_t, detail::CSegment>>;
+  // Edge k of a polygon runs from vertex k to vertex k + 1.
+  using EdgeBox = CGAL::Box_intersection_d::Box_with_info_d<double, 2, std::size_t>;
   using PolygonBox = CGAL::Box_intersection_d::Box_with_info_d<double, 2, std::size_t>;
-  std::vector<SegmentBox> segments;
   std::vector<PolygonBox> boxes;
   for (std::size_t i = 0; i < polygons.size(); ++i) {
     const CPolygon& p = *polygons[i];
@@ -236,19 +236,33 @@ std::optional<Region> box_with_disjoint_holes(const CPolygon& box, const std::ve
       }
     }
     boxes.emplace_back(b, i);
-    for (auto e = p.edges_begin(); e != p.edges_end(); ++e) segments.emplace_back(e->bbox(), std::make_pair(i, *e));
   }
+  std::vector<std::vector<EdgeBox>> edge_box_cache(polygons.size());
+  auto edge_boxes = [&](std::size_t i) -> std::vector<EdgeBox>& {
+    std::vector<EdgeBox>& out = edge_box_cache[i];
+    if (out.empty()) {
+      const CPolygon& p = *polygons[i];
+      out.reserve(p.size());
+      for (std::size_t k = 0; k < p.size(); ++k) out.emplace_back(p.edge(static_cast<std::ptrdiff_t>(k)).bbox(), k);
+    }
+    return out;
+  };
   struct Meets {};
   try {
-    CGAL::box_self_intersection_d(segments.begin(), segments.end(), [](const SegmentBox& a, const SegmentBox& b) {
-      if (a.info().first != b.info().first && CGAL::do_intersect(a.info().second, b.info().second)) throw Meets{};
-    });
-    // Boundaries apart: one polygon can still hold another.
+    // Only polygons whose boxes overlap can meet; for those, their edges are compared pairwise
+    // by boxes again (never two edges of one polygon: it is simple).
     CGAL::box_self_intersection_d(boxes.begin(), boxes.end(), [&](const PolygonBox& a, const PolygonBox& b) {
       const CPolygon& p = *polygons[a.info()];
       const CPolygon& q = *polygons[b.info()];
-      if (q.bounded_side(p.vertex(0)) != CGAL::ON_UNBOUNDED_SIDE ||
-          p.bounded_side(q.vertex(0)) != CGAL::ON_UNBOUNDED_SIDE) {
+      std::vector<EdgeBox>& ep = edge_boxes(a.info());
+      std::vector<EdgeBox>& eq = edge_boxes(b.info());
+      CGAL::box_intersection_d(ep.begin(), ep.end(), eq.begin(), eq.end(), [&](const EdgeBox& e, const EdgeBox& f) {
+        if (CGAL::do_intersect(p.edge(static_cast<std::ptrdiff_t>(e.info())), q.edge(static_cast<std::ptrdiff_t>(f.info())))) {
+          throw Meets{};
+        }
+      });
+      // Boundaries apart: one polygon can still hold the other.
+      if (q.bounded_side(p.vertex(0)) != CGAL::ON_UNBOUNDED_SIDE || p.bounded_side(q.vertex(0)) != CGAL::ON_UNBOUNDED_SIDE) {
         throw Meets{};
       }
     });

@@ -1,15 +1,15 @@
 // SPDX-License-Identifier: MIT
 // Decimal -> CGAL exact numbers.
 #include "detail/cgal.hpp"
+#include "detail/rational.hpp"
 
 #include <string>
 
 namespace cspace::detail {
 
-FT to_ft(const Decimal& d) {
-  if (d.sign() == 0) return FT(0);
-  // ±digits · 10^e as the rational "±digits000/1" or "±digits/1000"; the kernel's exact number
-  // type parses it without rounding.
+mpq_class to_mpq(const Decimal& d) {
+  if (d.sign() == 0) return 0;
+  // ±digits · 10^e as the rational "±digits000/1" or "±digits/1000", parsed without rounding.
   std::string text = d.sign() < 0 ? "-" : "";
   text += d.digits();
   if (d.exponent() >= 0) {
@@ -18,11 +18,16 @@ FT to_ft(const Decimal& d) {
     text += "/1";
     text.append(static_cast<std::size_t>(-d.exponent()), '0');
   }
-  FT::ET exact(text);
+  mpq_class exact(text);
   // GMP's string reader does not reduce the fraction, and exact comparisons assume reduced
   // fractions: 1500/1000 would compare unequal to 3/2.
   exact.canonicalize();
-  return FT(exact);
+  return exact;
+}
+
+FT to_ft(const Decimal& d) {
+  if (d.sign() == 0) return FT(0);
+  return FT(FT::ET(to_mpq(d)));
 }
 
 CPolygon to_cgal(const Polygon& polygon) {

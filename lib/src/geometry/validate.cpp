@@ -7,9 +7,12 @@
 #include "detail/cgal.hpp"
 
 #include <CGAL/Boolean_set_operations_2.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 
 #include <algorithm>
+#include <climits>
 #include <cmath>
+#include <cstdint>
 #include <set>
 
 namespace cspace {
@@ -64,6 +67,51 @@ std::optional<PolygonDefect> locate_crossing(const std::vector<CPoint>& p, std::
   return PolygonDefect{PolygonDefect::Kind::self_intersection, 0, ring, "is not simple"};
 }
 
+// The ring scaled by a power of ten onto integers, when each of them has at most 15 digits (so
+// is exactly a double). Scaling by a positive factor keeps every orientation and order, and
+// CGAL's double kernel decides its predicates exactly on double input without allocating: the
+// same answers as the exact kernel, at a fraction of the time and memory (a million-vertex
+// ring in well under a second). Empty when some coordinate does not fit.
+std::vector<CGAL::Epick::Point_2> scaled_to_integers(const std::vector<ExactPoint2>& v) {
+  std::int64_t low = INT_MAX;
+  for (const ExactPoint2& q : v) {
+    for (const Decimal* d : {&q.x, &q.y}) {
+      if (d->sign() != 0) low = std::min<std::int64_t>(low, d->exponent());
+    }
+  }
+  bool fits = true;
+  auto scaled = [&](const Decimal& d) {
+    if (d.sign() == 0) return 0.0;
+    const std::int64_t zeros = d.exponent() - low;
+    if (static_cast<std::int64_t>(d.digits().size()) + zeros > 15) {
+      fits = false;
+      return 0.0;
+    }
+    std::int64_t m = 0;
+    for (char c : d.digits()) m = 10 * m + (c - '0');
+    for (std::int64_t k = 0; k < zeros; ++k) m *= 10;
+    return static_cast<double>(d.sign() * m);  // |m| < 10^15 < 2^53: exact
+  };
+  std::vector<CGAL::Epick::Point_2> points;
+  points.reserve(v.size());
+  for (const ExactPoint2& q : v) {
+    const double x = scaled(q.x), y = scaled(q.y);
+    if (!fits) return {};
+    points.emplace_back(x, y);
+  }
+  return points;
+}
+
+// Zero area (every vertex on one line) or not simple, decided by the points' kernel.
+template <class Point>
+std::optional<PolygonDefect::Kind> shape_defect(const std::vector<Point>& p) {
+  bool all_collinear = true;
+  for (std::size_t i = 2; i < p.size() && all_collinear; ++i) all_collinear = CGAL::collinear(p[0], p[1], p[i]);
+  if (all_collinear) return PolygonDefect::Kind::zero_area;
+  if (!CGAL::is_simple_2(p.begin(), p.end())) return PolygonDefect::Kind::self_intersection;
+  return std::nullopt;
+}
+
 std::optional<PolygonDefect> ring_defect(const Polygon& polygon, std::size_t ring) {
   using Kind = PolygonDefect::Kind;
   const auto& v = polygon.vertices;
@@ -88,17 +136,23 @@ std::optional<PolygonDefect> ring_defect(const Polygon& polygon, std::size_t rin
                                std::to_string((i + 1) % n + 1)};
     }
   }
+  const std::vector<CGAL::Epick::Point_2> integers = scaled_to_integers(v);
   std::vector<CPoint> p;
-  p.reserve(n);
-  for (const ExactPoint2& q : v) p.push_back(detail::to_cgal(q));
-  bool all_collinear = true;
-  for (std::size_t i = 2; i < n && all_collinear; ++i) {
-    all_collinear = CGAL::collinear(p[0], p[1], p[i]);
+  std::optional<Kind> kind;
+  if (!integers.empty()) {
+    kind = shape_defect(integers);
+  } else {
+    p.reserve(n);
+    for (const ExactPoint2& q : v) p.push_back(detail::to_cgal(q));
+    kind = shape_defect(p);
   }
-  if (all_collinear) {
+  if (kind == Kind::zero_area) {
     return PolygonDefect{Kind::zero_area, 0, ring, prefix + "has zero area: all vertices on one line"};
   }
-  if (!CGAL::is_simple_2(p.begin(), p.end(), detail::Kernel())) {
+  if (kind == Kind::self_intersection) {
+    if (p.empty()) {
+      for (const ExactPoint2& q : v) p.push_back(detail::to_cgal(q));
+    }
     auto d = locate_crossing(p, ring);
     d->message = prefix + d->message;
     return d;
