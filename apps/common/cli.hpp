@@ -29,8 +29,7 @@ inline int run(CLI::App& app, int argc, char** argv, const std::function<int()>&
   } catch (const CLI::CallForAllHelp& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    app.exit(e);
-    std::cerr << "Run with --help for usage.\n";
+    app.exit(e);  // CLI11's message and its "Run with --help for more information."
     return kExitBadUsage;
   }
   try {

@@ -16,7 +16,9 @@ inline CLI::Validator positive_decimal() {
   return CLI::Validator(
       [](std::string& text) -> std::string {
         try {
-          if (Decimal::parse(text).sign() > 0) return {};
+          const Decimal d = Decimal::parse(text);
+          check_coordinate_range(d);
+          if (d.sign() > 0) return {};
           return "must be positive, got " + text;
         } catch (const InvalidArgument& e) {
           return e.what();
@@ -30,7 +32,7 @@ inline CLI::Validator decimal_number() {
   return CLI::Validator(
       [](std::string& text) -> std::string {
         try {
-          Decimal::parse(text);
+          check_coordinate_range(Decimal::parse(text));
           return {};
         } catch (const InvalidArgument& e) {
           return e.what();

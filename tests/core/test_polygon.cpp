@@ -57,6 +57,13 @@ TEST(Polygon, DefectsAreFoundAndNamed) {
   EXPECT_EQ(kind_of(poly({{"0", "0"}, {"1", "0"}, {"0", "0"}, {"1", "0"}})), Kind::too_few_vertices);
   EXPECT_EQ(kind_of(poly({{"0", "0"}, {"1", "0"}, {"1", "0"}, {"1", "1"}})), Kind::repeated_vertex);
   EXPECT_EQ(kind_of(poly({{"0", "0"}, {"1", "1"}, {"2", "2"}})), Kind::zero_area);
+  // 1e100 is the largest coordinate magnitude; 1e308 would overflow squared distances.
+  EXPECT_FALSE(find_defect(poly({{"0", "0"}, {"1e100", "0"}, {"0", "-1e100"}})));
+  const auto far = find_defect(poly({{"0", "0"}, {"1", "0"}, {"0", "1e308"}}));
+  ASSERT_TRUE(far);
+  EXPECT_EQ(far->kind, Kind::out_of_range);
+  EXPECT_EQ(far->vertex, 2u);
+  EXPECT_EQ(far->message, "vertex 3 has a coordinate beyond ±1e100");
   const Polygon bowtie = poly({{"0", "0"}, {"2", "2"}, {"2", "0"}, {"0", "2"}});
   const auto d = find_defect(bowtie);
   ASSERT_TRUE(d);

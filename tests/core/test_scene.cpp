@@ -45,6 +45,21 @@ TEST(Scene, ValidateChecksScenesBuiltInCode) {
   Scene bad_bounds = s;
   bad_bounds.bounds->max.x = Decimal(0);
   EXPECT_THROW(validate(bad_bounds), InvalidArgument);
+  auto message = [](const Scene& scene) {
+    try {
+      validate(scene);
+    } catch (const InvalidArgument& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  Scene far_start = s;
+  far_start.bounds.reset();
+  far_start.start->position = at("1.0000000001e100", "0");
+  EXPECT_EQ(message(far_start), "1.0000000001e100 is too large: cspace takes coordinates up to ±1e100");
+  Scene far_bounds = s;
+  far_bounds.bounds->min.y = Decimal::parse("-1e308");
+  EXPECT_EQ(message(far_bounds), "-1e308 is too large: cspace takes coordinates up to ±1e100");
   Scene bad_robot = s;
   bad_robot.robot = Robot{"r", Polygon{{at("0", "0"), at("1", "1"), at("2", "2")}}};
   EXPECT_THROW(validate(bad_robot), InvalidArgument);

@@ -29,7 +29,7 @@ TEST(RoundTrip, ShippedWorldsInEveryFormat) {
 
 TEST(RoundTrip, EveryStatementAndAwkwardNumbers) {
   const Scene scene = parse_scene(
-      "bounds -1e-7 -123456789012345678901234567890.5 1e300 7.25e2\n"
+      "bounds -1e-7 -123456789012345678901234567890.5 1e100 7.25e2\n"
       "enclosure -1e-7 -1 1e3 -1 1e3 700\n"
       "obstacle A 0.1 0.2 0.30000000000000000000001 0.2 0.2 0.9\n"
       "obstacle B 10 10 20 10 20 20 10 20\n"

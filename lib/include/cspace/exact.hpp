@@ -79,6 +79,15 @@ class CSPACE_EXPORT Decimal {
 /// Writes `to_string()`.
 CSPACE_EXPORT std::ostream& operator<<(std::ostream& os, const Decimal& d);
 
+/// True when |d| <= 1e100, the largest coordinate magnitude cspace takes. Far beyond any
+/// physical world, and small enough that squared distances, areas and the error bounds of the
+/// double filters stay finite (coordinates near 1e308 would overflow to infinity). The readers
+/// and validate() refuse coordinates beyond it with InvalidArgument or ParseError.
+CSPACE_EXPORT bool within_coordinate_range(const Decimal& d);
+
+/// Throws InvalidArgument naming `d` and the limit unless within_coordinate_range(d).
+CSPACE_EXPORT void check_coordinate_range(const Decimal& d);
+
 /// A point with exact decimal coordinates, in world units.
 struct ExactPoint2 {
   Decimal x;  ///< abscissa

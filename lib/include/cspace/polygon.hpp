@@ -70,6 +70,7 @@ struct PolygonDefect {
     self_intersection,  ///< two edges meet other than consecutive ones at their shared vertex
     hole_outside,       ///< a hole is not strictly inside the outer boundary
     holes_overlap,      ///< two holes share interior points or boundary points
+    out_of_range,       ///< a coordinate beyond ±1e100 (see within_coordinate_range())
   };
   Kind kind;            ///< what is wrong
   std::size_t vertex;   ///< 0-based index of the first vertex involved

@@ -219,4 +219,15 @@ Decimal operator*(const Decimal& a, const Decimal& b) {
 
 std::ostream& operator<<(std::ostream& os, const Decimal& d) { return os << d.to_string(); }
 
+bool within_coordinate_range(const Decimal& d) {
+  static const Decimal limit = Decimal::parse("1e100");
+  return compare(d.sign() < 0 ? -d : d, limit) <= 0;
+}
+
+void check_coordinate_range(const Decimal& d) {
+  if (!within_coordinate_range(d)) {
+    throw InvalidArgument(d.to_string() + " is too large: cspace takes coordinates up to ±1e100");
+  }
+}
+
 }  // namespace cspace

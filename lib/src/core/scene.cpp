@@ -59,6 +59,7 @@ std::optional<std::string> detail::placement_error(const Scene& scene, const Pla
 void validate(const Scene& scene) {
   if (scene.bounds) {
     const ExactBox2& b = *scene.bounds;
+    for (const Decimal* d : {&b.min.x, &b.min.y, &b.max.x, &b.max.y}) check_coordinate_range(*d);
     if (b.min.x >= b.max.x || b.min.y >= b.max.y) {
       throw InvalidArgument("bounds need xmin < xmax and ymin < ymax");
     }
@@ -78,6 +79,8 @@ void validate(const Scene& scene) {
   }
   for (const auto& [placement, what] : {std::pair{&scene.start, "start"}, std::pair{&scene.goal, "goal"}}) {
     if (!*placement) continue;
+    check_coordinate_range((*placement)->position.x);
+    check_coordinate_range((*placement)->position.y);
     if (auto message = detail::placement_error(scene, **placement, what)) throw InvalidArgument(*message);
   }
 }

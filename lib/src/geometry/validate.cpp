@@ -130,6 +130,12 @@ std::optional<PolygonDefect> ring_defect(const Polygon& polygon, std::size_t rin
     }
   }
   for (std::size_t i = 0; i < n; ++i) {
+    if (!within_coordinate_range(v[i].x) || !within_coordinate_range(v[i].y)) {
+      return PolygonDefect{Kind::out_of_range, i, ring,
+                           prefix + "vertex " + std::to_string(i + 1) + " has a coordinate beyond ±1e100"};
+    }
+  }
+  for (std::size_t i = 0; i < n; ++i) {
     if (v[i] == v[(i + 1) % n]) {
       return PolygonDefect{Kind::repeated_vertex, (i + 1) % n, ring,
                            prefix + "repeats vertex " + std::to_string(i + 1) + " as vertex " +

@@ -12,11 +12,14 @@ void fail_at(const std::string& path, std::size_t line, const Token& token,
 }
 
 Decimal parse_number(const std::string& path, std::size_t line, const Token& token) {
+  Decimal d;
   try {
-    return Decimal::parse(token.text);
+    d = Decimal::parse(token.text);
   } catch (const InvalidArgument& e) {
     fail_at(path, line, token, e.what());
   }
+  if (!within_coordinate_range(d)) fail_at(path, line, token, quoted(token.text) + " is too large: cspace takes numbers up to ±1e100");
+  return d;
 }
 
 void reject_blank(std::string_view text, const std::string& path) {
