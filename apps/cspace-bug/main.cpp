@@ -3,6 +3,7 @@
 #include <cspace/cspace.hpp>
 
 #include "../common/cli.hpp"
+#include "../common/format.hpp"
 #include "../common/robot.hpp"
 
 #include <nlohmann/json.hpp>
@@ -15,6 +16,7 @@
 namespace {
 
 using namespace cspace;
+using apps::point_text;
 
 struct Options {
   std::string scene, algorithm = "bug2", svg;
@@ -30,12 +32,6 @@ void add_common(CLI::App& app, Options& o) {
       ->check(cspace::apps::decimal_number());
   app.add_flag("--right", o.right, "follow boundaries with the obstacle on the right (default: on the left)");
   app.add_flag("--json", o.json, "print JSON");
-}
-
-std::string point_text(const Point2& p) {
-  char buf[80];
-  std::snprintf(buf, sizeof buf, "(%.10g, %.10g)", p.x(), p.y());
-  return buf;
 }
 
 nlohmann::json to_json(const BugResult& r, const char* name) {

@@ -3,6 +3,7 @@
 #include <cspace/cspace.hpp>
 
 #include "../common/cli.hpp"
+#include "../common/format.hpp"
 #include "../common/robot.hpp"
 
 #include <nlohmann/json.hpp>
@@ -16,12 +17,7 @@
 namespace {
 
 using namespace cspace;
-
-std::string point_text(const Point2& p) {
-  char buf[80];
-  std::snprintf(buf, sizeof buf, "(%.10g, %.10g)", p.x(), p.y());
-  return buf;
-}
+using apps::point_text;
 
 const char* method_name(VisibilityMethod m) {
   switch (m) {

@@ -12,4 +12,7 @@ namespace cspace::detail {
 /// The exact value of a decimal as a reduced fraction.
 mpq_class to_mpq(const Decimal& d);
 
+/// The double nearest to q (GMP's own conversion truncates towards zero).
+double nearest_double(const mpq_class& q);
+
 }  // namespace cspace::detail

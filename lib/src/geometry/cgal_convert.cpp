@@ -3,6 +3,9 @@
 #include "detail/cgal.hpp"
 #include "detail/rational.hpp"
 
+#include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <string>
 
 namespace cspace::detail {
@@ -23,6 +26,20 @@ mpq_class to_mpq(const Decimal& d) {
   // fractions: 1500/1000 would compare unequal to 3/2.
   exact.canonicalize();
   return exact;
+}
+
+double nearest_double(const mpq_class& q) {
+  const double toward_zero = q.get_d();
+  if (!std::isfinite(toward_zero)) return toward_zero;
+  const double away = std::nextafter(toward_zero, sgn(q) < 0 ? -HUGE_VAL : HUGE_VAL);
+  if (!std::isfinite(away)) return toward_zero;
+  // Compare the two distances exactly; ties go to the even significand as in IEEE rounding.
+  const mpq_class a = abs(q - mpq_class(toward_zero)), b = abs(q - mpq_class(away));
+  if (a < b) return toward_zero;
+  if (b < a) return away;
+  std::int64_t bits = 0;
+  std::memcpy(&bits, &toward_zero, sizeof bits);
+  return (bits & 1) == 0 ? toward_zero : away;
 }
 
 FT to_ft(const Decimal& d) {

@@ -5,6 +5,7 @@
 #include <cspace/minkowski.hpp>
 #include <cspace/visibility_graph.hpp>
 
+#include "detail/rational.hpp"
 #include "detail/region_impl.hpp"
 #include "detail/scene_checks.hpp"
 #include "detail/text.hpp"
@@ -42,14 +43,14 @@ vis::Node make_node(const CPoint& p) {
   n.exact = p;
   n.qx = CGAL::exact(p.x());
   n.qy = CGAL::exact(p.y());
-  n.x = n.qx.get_d();
-  n.y = n.qy.get_d();
-  // get_d truncates: the exact value is within one ulp of the double.
+  n.x = detail::nearest_double(n.qx);
+  n.y = detail::nearest_double(n.qy);
+  // The exact value is within half an ulp of the double; the bound allows a whole one.
   n.err = std::max(std::fabs(n.x), std::fabs(n.y)) * 2.3e-16 + 1e-320;
   return n;
 }
 
-Point2 approx(const vis::Node& n) { return {CGAL::to_double(n.exact.x()), CGAL::to_double(n.exact.y())}; }
+Point2 approx(const vis::Node& n) { return {n.x, n.y}; }
 
 struct Found {};
 
@@ -65,13 +66,26 @@ struct StopAtGoal : Base {
   }
 };
 
+// Euclidean distance from the exact coordinate differences. The doubles of nearby points far
+// from the origin (1e9 + 1e-6 and 1e9 + 2e-6) differ by up to 10 % from their exact difference;
+// the rounded exact difference is within one unit in the last place.
+double exact_distance(const vis::Node& a, const vis::Node& b) {
+  thread_local mpq_class d;
+  d = a.qx - b.qx;
+  const double dx = d.get_d();
+  d = a.qy - b.qy;
+  return std::hypot(dx, d.get_d());
+}
+
+// A*'s heuristic: the straight-line distance to the goal, from exact differences like the
+// edge weights (doubles far from the origin could overestimate it and lose optimality).
 class EuclideanToGoal : public boost::astar_heuristic<Graph, double> {
  public:
-  EuclideanToGoal(const std::vector<Point2>& points, std::size_t goal) : points_(points), goal_(goal) {}
-  double operator()(std::size_t v) const { return (points_[v] - points_[goal_]).norm(); }
+  EuclideanToGoal(const std::vector<const vis::Node*>& nodes, std::size_t goal) : nodes_(nodes), goal_(goal) {}
+  double operator()(std::size_t v) const { return exact_distance(*nodes_[v], *nodes_[goal_]); }
 
  private:
-  const std::vector<Point2>& points_;
+  const std::vector<const vis::Node*>& nodes_;
   std::size_t goal_;
 };
 
@@ -248,7 +262,8 @@ VisibilityGraph::VisibilityGraph(const Scene& scene_in, const VisibilityOptions&
   m.points = m.vertex_points;
   const std::size_t n = m.graph_node.size();
   m.graph = Graph(n + 2);
-  for (const auto& [u, v] : m.edges) boost::add_edge(u, v, (m.points[u] - m.points[v]).norm(), m.graph);
+  auto node_of = [&](std::size_t k) -> const vis::Node& { return m.nodes[static_cast<std::size_t>(m.graph_node[k])]; };
+  for (const auto& [u, v] : m.edges) boost::add_edge(u, v, exact_distance(node_of(u), node_of(v)), m.graph);
   m.points.resize(n + 2);
   m.build_seconds = seconds_since(t0);
 }
@@ -296,11 +311,11 @@ ShortestPath VisibilityGraph::shortest_path(const ExactPoint2& start, const Exac
       for (std::size_t k = 0; k < n; ++k) {
         const int v = m.graph_node[k];
         if (!visible[static_cast<std::size_t>(v)] || (reduced && !g.tangent_at(v, from))) continue;
-        boost::add_edge(slot, k, (points[slot] - points[k]).norm(), m.graph);
+        boost::add_edge(slot, k, exact_distance(g.node(from), g.node(v)), m.graph);
         ++result.query_edges;
       }
       if (from == s_node && visible[static_cast<std::size_t>(g_node)]) {
-        boost::add_edge(s, t, (points[s] - points[t]).norm(), m.graph);
+        boost::add_edge(s, t, exact_distance(g.node(s_node), g.node(g_node)), m.graph);
         ++result.query_edges;
       }
     }
@@ -326,7 +341,11 @@ ShortestPath VisibilityGraph::shortest_path(const ExactPoint2& start, const Exac
       visitor.goal = t;
       visitor.settled = &result.settled;
       std::vector<double> cost(total, std::numeric_limits<double>::infinity());
-      boost::astar_search(m.graph, s, EuclideanToGoal(points, t),
+      std::vector<const vis::Node*> node_of(total);
+      for (std::size_t k = 0; k < n; ++k) node_of[k] = &m.nodes[static_cast<std::size_t>(m.graph_node[k])];
+      node_of[s] = &extra[0];
+      node_of[t] = &extra[1];
+      boost::astar_search(m.graph, s, EuclideanToGoal(node_of, t),
                           boost::predecessor_map(pred_map).distance_map(dist_map).visitor(visitor).rank_map(
                               boost::make_iterator_property_map(cost.begin(), index)));
     }
