@@ -8,6 +8,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 namespace cspace {
 namespace {
 
@@ -93,6 +95,80 @@ TEST(Region, ConvexFastPathAgreesWithTheGeneralPath) {
   }
   EXPECT_GT(seen[0], 20);
   EXPECT_GE(seen[1], 200);
+  EXPECT_GT(seen[2], 20);
+}
+
+// Do the closed segments pq and rs meet? Exact, by orientations in decimal arithmetic.
+int orientation(const ExactPoint2& a, const ExactPoint2& b, const ExactPoint2& c) {
+  return ((b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x)).sign();
+}
+bool on_segment(const ExactPoint2& p, const ExactPoint2& q, const ExactPoint2& r) {
+  return orientation(p, q, r) == 0 && std::min(p.x, q.x) <= r.x && r.x <= std::max(p.x, q.x) &&
+         std::min(p.y, q.y) <= r.y && r.y <= std::max(p.y, q.y);
+}
+bool segments_meet(const ExactPoint2& p, const ExactPoint2& q, const ExactPoint2& r, const ExactPoint2& s) {
+  const int o1 = orientation(p, q, r), o2 = orientation(p, q, s), o3 = orientation(r, s, p), o4 = orientation(r, s, q);
+  if (o1 * o2 < 0 && o3 * o4 < 0) return true;
+  return on_segment(p, q, r) || on_segment(p, q, s) || on_segment(r, s, p) || on_segment(r, s, q);
+}
+std::vector<std::pair<ExactPoint2, ExactPoint2>> edges_of(const PolygonWithHoles& shape) {
+  std::vector<std::pair<ExactPoint2, ExactPoint2>> out;
+  auto add = [&](const Polygon& ring) {
+    for (std::size_t i = 0; i < ring.vertices.size(); ++i) {
+      out.emplace_back(ring.vertices[i], ring.vertices[(i + 1) % ring.vertices.size()]);
+    }
+  };
+  add(shape.outer);
+  for (const Polygon& h : shape.holes) add(h);
+  return out;
+}
+
+TEST(Region, ClippingPathAgreesWithBooleanIntersection) {
+  // relate() clips the non-convex side by the convex one; the oracle is the Boolean
+  // intersection for the area and an all-pairs exact segment test for touching. Coordinates on
+  // a 0.1 lattice and axis-aligned boxes on a 0.5 lattice make shared edges and vertices common;
+  // the non-convex side sometimes has a hole.
+  std::mt19937_64 rng(77);
+  int seen[3] = {0, 0, 0};
+  for (int trial = 0; trial < 300; ++trial) {
+    Polygon star = test::random_star(rng, 0, 0, 5 + trial % 5, 0.6, 2.0);
+    for (ExactPoint2& v : star.vertices) v = {test::decimal(v.x.to_double(), 1), test::decimal(v.y.to_double(), 1)};
+    if (find_defect(star)) continue;
+    PolygonWithHoles other{star, {}};
+    if (trial % 3 == 0) {
+      other = {make_rectangle(Decimal(-3), Decimal(-3), Decimal(6), Decimal(6)), {star}};
+    }
+    std::uniform_int_distribution<int> half_units(-6, 4);
+    const Decimal half = Decimal::parse("0.5");
+    Decimal x = Decimal(half_units(rng)) * half, y = Decimal(half_units(rng)) * half;
+    const Decimal w = Decimal(1 + trial % 3) * half, h = Decimal(1 + trial % 4) * half;
+    if (trial % 3 != 0 && trial % 2 == 1) {
+      // Against the star's rightmost vertex from the right: touching there.
+      const ExactPoint2 right = *std::max_element(star.vertices.begin(), star.vertices.end(),
+                                                  [](const ExactPoint2& a, const ExactPoint2& b) { return a.x < b.x; });
+      x = right.x;
+      y = right.y - h * half;
+    }
+    const Polygon rect = make_rectangle(x, y, w, h);
+    const Region convex(rect), shape(other);
+    ASSERT_TRUE(convex.is_convex());
+    if (shape.is_convex()) continue;  // a star that came out convex: not this path
+    const Region common = shape.intersected(convex);
+    bool boundaries = false;
+    for (const auto& [p, q] : edges_of(other)) {
+      for (const auto& [r, s2] : edges_of({rect, {}})) boundaries = boundaries || segments_meet(p, q, r, s2);
+    }
+    const Contact expected = !common.empty() ? Contact::overlapping : (boundaries ? Contact::touching : Contact::disjoint);
+    for (const Relation& r : {relate(convex, shape), relate(shape, convex)}) {
+      Scene shown;
+      shown.obstacles = {{"rect", {rect, {}}}, {"other", other}};
+      EXPECT_EQ(r.contact, expected) << trial << "\n" << format_scene(shown);
+      EXPECT_NEAR(r.overlap_area, common.empty() ? 0.0 : common.area(), 1e-12) << trial;
+    }
+    ++seen[static_cast<int>(expected)];
+  }
+  EXPECT_GT(seen[0], 20);
+  EXPECT_GT(seen[1], 20);
   EXPECT_GT(seen[2], 20);
 }
 

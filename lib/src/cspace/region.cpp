@@ -130,6 +130,52 @@ bool boundaries_meet(const Region& a, const Region& b) {
   return false;
 }
 
+// |ring ∩ convex|, exactly: Sutherland–Hodgman clipping of the ring by each edge line of the
+// counter-clockwise convex polygon, then the shoelace formula. The clipped ring may run back
+// and forth along a clip line where the ring left and re-entered, but such bridges add nothing
+// to the signed area, so its absolute value is the area of the intersection. O(ring · convex).
+FT clipped_area(const CPolygon& ring, const CPolygon& convex) {
+  std::vector<CPoint> current(ring.vertices_begin(), ring.vertices_end()), next;
+  for (auto e = convex.edges_begin(); e != convex.edges_end() && !current.empty(); ++e) {
+    const CPoint& a = e->source();
+    const CPoint& b = e->target();
+    next.clear();
+    const std::size_t n = current.size();
+    for (std::size_t i = 0; i < n; ++i) {
+      const CPoint& p = current[i];
+      const CPoint& q = current[(i + 1) % n];
+      const CGAL::Orientation sp = CGAL::orientation(a, b, p), sq = CGAL::orientation(a, b, q);
+      if (sp != CGAL::RIGHT_TURN) next.push_back(p);
+      if (sp != CGAL::COLLINEAR && sq != CGAL::COLLINEAR && sp != sq) {
+        // p + t (q - p) on the line ab, t = d(p) / (d(p) - d(q)) with d the cross product.
+        const FT dp = CGAL::determinant(b.x() - a.x(), b.y() - a.y(), p.x() - a.x(), p.y() - a.y());
+        const FT dq = CGAL::determinant(b.x() - a.x(), b.y() - a.y(), q.x() - a.x(), q.y() - a.y());
+        const FT t = dp / (dp - dq);
+        next.emplace_back(p.x() + t * (q.x() - p.x()), p.y() + t * (q.y() - p.y()));
+      }
+    }
+    std::swap(current, next);
+  }
+  FT twice(0);
+  for (std::size_t i = 0; i < current.size(); ++i) {
+    const CPoint& p = current[i];
+    const CPoint& q = current[(i + 1) % current.size()];
+    twice += p.x() * q.y() - q.x() * p.y();
+  }
+  return CGAL::abs(twice) / 2;
+}
+
+// |region ∩ convex| for a convex polygon: outer boundaries add, holes subtract.
+FT area_within_convex(const Region& region, CPolygon convex) {
+  if (convex.is_clockwise_oriented()) convex.reverse_orientation();
+  FT area(0);
+  for (const auto& p : region.impl().polygons) {
+    area += clipped_area(p.outer_boundary(), convex);
+    for (auto h = p.holes_begin(); h != p.holes_end(); ++h) area -= clipped_area(*h, convex);
+  }
+  return area;
+}
+
 }  // namespace
 
 Region::Region() : impl_(std::make_shared<Impl>()) {}
@@ -244,7 +290,17 @@ Relation relate(const Region& a, const Region& b) {
     const CPolygon& pb = b.impl().polygons[0].outer_boundary();
     const Contact c = convex_contact(pa, pb);
     if (c != Contact::overlapping) return {c, 0.0};
-    return {c, a.intersected(b).area()};
+    return {c, CGAL::to_double(area_within_convex(a, pb))};
+  }
+  if (a.is_convex() || b.is_convex()) {
+    // One convex side (a rectangle obstacle, a convex C-obstacle): clipping the other side is
+    // linear in its size, where a Boolean intersection builds the arrangement of both. The
+    // interiors of two polygonal regions meet exactly when their intersection has area.
+    const Region& convex = a.is_convex() ? a : b;
+    const Region& other = a.is_convex() ? b : a;
+    const FT area = area_within_convex(other, convex.impl().polygons[0].outer_boundary());
+    if (area > 0) return {Contact::overlapping, CGAL::to_double(area)};
+    return {boundaries_meet(a, b) ? Contact::touching : Contact::disjoint, 0.0};
   }
   const Region common = a.intersected(b);
   if (!common.empty()) return {Contact::overlapping, common.area()};
