@@ -136,6 +136,41 @@ cspace_app_test(bug.start_inside --exit 1 --empty-stdout --absent out.svg --stde
 cspace_app_test(bug.no_goal --exit 2 --empty-stdout --stderr "has no start or goal" -- ${BUG} ${DATA}/l-room.poly)
 cspace_app_test(bug.bad_algorithm --exit 2 --empty-stdout -- ${BUG} ${DATA}/env1.scene --algorithm bug3)
 
+# Awkward valid input (tests/data/hard/): re-encoded files give the clean files' answers; the
+# far-and-fine world (coordinates near 1e9, features of 1e-6) gives the answers derived by hand
+# in its comments; the million-vertex star is checked against awk computations.
+set(HARD ${PROJECT_SOURCE_DIR}/tests/data/hard)
+add_test(NAME app.hard_inputs
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check-hard-inputs.sh ${HARD} ${DATA} ${MAI}
+          $<TARGET_FILE_DIR:cspace-convert> ${WORK}/hard_inputs)
+add_test(NAME app.hard_star_million
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check-star.sh $<TARGET_FILE_DIR:cspace-convert> ${HARD}/star.awk
+          ${WORK}/hard_star 1000000)
+set_tests_properties(app.hard_star_million PROPERTIES TIMEOUT 1200)
+set(FINE ${HARD}/far-and-fine.scene)
+# Point robot: straight up through the 1e-6 gap between A and B, 14e-6 long.
+cspace_app_test(hard.fine_visgraph --exit 0 --stdout "length: 1.4e-05"
+  --stdout "path: (1000000000.0000035, 1999999999.999995) (1000000000.0000035, 2000000000.000009)"
+  -- ${VISGRAPH} ${FINE})
+# A 1e-6 square robot: the gap is closed (C-obstacles of A and B share an edge), so around B:
+# 2 sqrt(4² + 4.5²) + 5 = 17.0415945788 (units of 1e-6).
+cspace_app_test(hard.fine_visgraph_robot --exit 0 --stdout "length: 1.70415945788e-05"
+  --stdout "(1000000000.0000075, 1999999999.9999995) (1000000000.0000075, 2000000000.0000045)"
+  -- ${VISGRAPH} ${FINE} --robot-rect 0.000001 0.000001)
+cspace_app_test(hard.fine_overlap --exit 0
+  --stdout "A     B     disjoint                      touching  closed passage (zero clearance)"
+  --stdout "B     C     disjoint                      disjoint" --stdout "closed passages: 1"
+  -- ${OVERLAP} ${FINE} --robot-rect 0.000001 0.000001)
+cspace_app_test(hard.fine_bug --exit 0 --stdout "length 1.4e-05, D = 1.4e-05, 0 hits"
+  -- ${BUG} ${FINE})
+# 1e-6 cells: column 13 is the gap (free: the cells only touch A and B), column 11 is A's.
+cspace_app_test(hard.fine_grid_gap --exit 0 --stdout "cost: 15" --stdout "length: 16 cells"
+  -- ${GRID} plan ${FINE} --cell 0.000001 --start 13 25 --goal 13 10)
+cspace_app_test(hard.fine_grid_around --exit 0 --stdout "cost: 16.6569"
+  -- ${GRID} plan ${FINE} --cell 0.000001 --start 11 25 --goal 11 10)
+cspace_app_test(hard.fine_convert --exit 0 --stdout "rect B 1000000000.000004 2000000000 0.000003 0.000004"
+  -- ${CONVERT} ${FINE} --to scene)
+
 # Every app on every bad input file.
 add_test(NAME app.bad_inputs
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check-bad-inputs.sh ${BAD} $<TARGET_FILE_DIR:cspace-convert>
