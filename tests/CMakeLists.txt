@@ -9,6 +9,7 @@ add_executable(cspace_tests
   core/test_exact.cpp
   core/test_polygon.cpp
   core/test_scene.cpp
+  degenerate/test_degenerate_scenes.cpp
   cspace/test_minkowski.cpp
   cspace/test_overlap.cpp
   cspace/test_region.cpp

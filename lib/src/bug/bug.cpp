@@ -53,6 +53,7 @@ class World {
       add(p.outer_boundary());
       for (auto h = p.holes_begin(); h != p.holes_end(); ++h) add(*h);
     }
+    find_shared_points();
     // Obstacles, for the bounds: the connected pieces of the outside of the free region (an
     // obstacle touching the bounds is one piece with everything beyond them). Each ring bounds
     // exactly one piece; its perimeter is the length of all its rings.
@@ -89,15 +90,7 @@ class World {
   // region meet only at vertices of both (its polygons come from an arrangement, or have disjoint
   // holes), so then the outside has one piece beyond the outer boundary and one inside each hole.
   bool rings_apart() {
-    if (free_.impl().polygons.size() != 1) return false;
-    std::vector<std::pair<const CPoint*, std::size_t>> points;
-    for (std::size_t r = 0; r < rings_.size(); ++r) {
-      for (const CPoint& v : rings_[r].v) points.emplace_back(&v, r);
-    }
-    std::sort(points.begin(), points.end(), [](const auto& a, const auto& b) { return CGAL::compare_xy(*a.first, *b.first) == CGAL::SMALLER; });
-    for (std::size_t i = 1; i < points.size(); ++i) {
-      if (*points[i].first == *points[i - 1].first) return false;
-    }
+    if (free_.impl().polygons.size() != 1 || !shared_.empty()) return false;
     obstacle_perimeters_.clear();
     for (std::size_t r = 0; r < rings_.size(); ++r) {
       rings_[r].obstacle = r;
@@ -106,6 +99,14 @@ class World {
     return true;
   }
   double obstacle_perimeter(std::size_t k) const { return obstacle_perimeters_[k]; }
+
+  // Where the boundary passes through a point more than once (obstacles meeting at a vertex):
+  // its occurrences as (ring, vertex index); null at every other point.
+  const std::vector<std::pair<std::size_t, std::size_t>>* occurrences(const CPoint& p) const {
+    const auto it = shared_.find(p);
+    return it == shared_.end() ? nullptr : &it->second;
+  }
+  std::size_t vertex_count() const { return vertex_count_; }
 
   // In the closed free region?
   bool contains(const CPoint& q) const {
@@ -191,6 +192,30 @@ class World {
   }
 
  private:
+  void find_shared_points() {
+    struct Occurrence {
+      const CPoint* p;
+      std::size_t ring, index;
+    };
+    std::vector<Occurrence> all;
+    for (std::size_t r = 0; r < rings_.size(); ++r) {
+      for (std::size_t i = 0; i < rings_[r].size(); ++i) all.push_back({&rings_[r].v[i], r, i});
+    }
+    vertex_count_ = all.size();
+    std::sort(all.begin(), all.end(), [](const Occurrence& a, const Occurrence& b) {
+      return CGAL::compare_xy(*a.p, *b.p) == CGAL::SMALLER;
+    });
+    for (std::size_t i = 0; i < all.size();) {
+      std::size_t j = i + 1;
+      while (j < all.size() && *all[j].p == *all[i].p) ++j;
+      if (j - i > 1) {
+        auto& list = shared_[*all[i].p];
+        for (std::size_t k = i; k < j; ++k) list.emplace_back(all[k].ring, all[k].index);
+      }
+      i = j;
+    }
+  }
+
   void add(const CPolygon& p) {
     Ring r;
     r.v.assign(p.vertices_begin(), p.vertices_end());
@@ -201,6 +226,8 @@ class World {
   const Region& free_;
   std::vector<Ring> rings_;
   std::vector<double> obstacle_perimeters_;
+  std::map<CPoint, std::vector<std::pair<std::size_t, std::size_t>>, detail::Kernel::Less_xy_2> shared_;
+  std::size_t vertex_count_ = 0;
 };
 
 // A position while following a ring: on edge `edge` (from v[edge] to v[edge + 1]) at `at`,
@@ -322,9 +349,55 @@ class Run {
     return c.forward ? ring.at(c.edge + 1) : ring.v[c.edge];
   }
   void next_edge(Cursor& c) const {
-    const std::size_t n = w_.rings()[c.ring].size();
+    const Ring& ring = w_.rings()[c.ring];
+    const std::size_t n = ring.size();
+    const CPoint from = c.forward ? ring.v[c.edge] : ring.at(c.edge + 1);
     c.at = edge_end(c);
     c.edge = c.forward ? (c.edge + 1) % n : (c.edge + n - 1) % n;
+    go_on_at_vertex(c, from);
+  }
+  // The next edge, noting the obstacle whose boundary it is.
+  void step(Cursor& c) {
+    next_edge(c);
+    met(w_.rings()[c.ring].obstacle);
+  }
+
+  // At a vertex where the boundary passes more than once, the ring's own next edge may lead
+  // into another free wedge through the vertex, off the boundary being followed. The edge that
+  // goes on along the free wedge the robot is in is the first one leaving the vertex clockwise
+  // from the way back (to `from`) when the free region is on the left (forward), or
+  // counter-clockwise when it is on the right.
+  void go_on_at_vertex(Cursor& c, const CPoint& from) const {
+    const auto* here = w_.occurrences(c.at);
+    if (!here) return;
+    bool found = false;
+    CPoint best_to;
+    for (const auto& [r, i] : *here) {
+      const Ring& ring = w_.rings()[r];
+      const std::size_t n = ring.size();
+      const CPoint& to = c.forward ? ring.at(i + 1) : ring.at(i + n - 1);
+      if (!found || sooner(c.at, from, to, best_to, c.forward)) {
+        found = true;
+        best_to = to;
+        c.ring = r;
+        c.edge = c.forward ? i : (i + n - 1) % n;
+      }
+    }
+  }
+  // Sweeping round v from the direction of `from` (clockwise when cw): 0 for directions strictly
+  // within the first half turn, 1 for the opposite direction, 2 within the second half, 3 for
+  // the direction of `from` itself.
+  static int sector(const CPoint& v, const CPoint& from, const CPoint& w, bool cw) {
+    const CGAL::Orientation o = CGAL::orientation(v, from, w);
+    if (o == CGAL::COLLINEAR) return CGAL::collinear_are_ordered_along_line(from, v, w) ? 1 : 3;
+    return o == (cw ? CGAL::RIGHT_TURN : CGAL::LEFT_TURN) ? 0 : 2;
+  }
+  // Does the direction v -> a come before v -> b in that sweep?
+  static bool sooner(const CPoint& v, const CPoint& from, const CPoint& a, const CPoint& b, bool cw) {
+    const int sa = sector(v, from, a, cw), sb = sector(v, from, b, cw);
+    if (sa != sb) return sa < sb;
+    if (sa == 1 || sa == 3) return false;
+    return CGAL::orientation(v, a, b) == (cw ? CGAL::RIGHT_TURN : CGAL::LEFT_TURN);
   }
 
   // Is x on the piece (from, end], the start excluded?
@@ -341,7 +414,7 @@ class Run {
     double travelled = 0, best_at = 0;
     const Cursor from_h = c;
     for (std::size_t steps = 0;; ++steps) {
-      if (steps > 4 * w_.rings()[c.ring].size() + 4) return fail_leave("lost the way round the obstacle");
+      if (steps > 4 * w_.vertex_count() + 4) return fail_leave("lost the way round the obstacle");
       const CPoint end = edge_end(c);
       const bool closes = on_piece(c.at, end, h);  // never on the first piece: it starts at h
       const CPoint stop = closes ? h : end;
@@ -359,7 +432,7 @@ class Run {
       travelled += length(c.at, stop);
       add_point(stop);
       if (closes) break;
-      next_edge(c);
+      step(c);
     }
     // The shorter way from h to the closest point.
     const double perimeter = travelled;
@@ -378,7 +451,7 @@ class Run {
     const FT hd = CGAL::squared_distance(h, goal_);
     const CSegment mline(start_, goal_);
     for (std::size_t steps = 0;; ++steps) {
-      if (steps > 4 * w_.rings()[c.ring].size() + 4) return fail_leave("lost the way round the obstacle");
+      if (steps > 4 * w_.vertex_count() + 4) return fail_leave("lost the way round the obstacle");
       const CPoint end = edge_end(c);
       const CSegment piece(c.at, end);
       // Candidates on this piece, in travel order: the hit point itself (a full loop) and the
@@ -408,7 +481,7 @@ class Run {
         }
       }
       add_point(end);
-      next_edge(c);
+      step(c);
     }
   }
 
@@ -427,9 +500,11 @@ class Run {
     r.forward = !c.forward;
     r.at = h;
     const Ring& ring = w_.rings()[c.ring];
-    // At a vertex the reversed travel uses the other edge there.
-    if (c.forward && h == ring.v[c.edge]) r.edge = (c.edge + n - 1) % n;
-    else if (!c.forward && h == ring.at(c.edge + 1)) r.edge = (c.edge + 1) % n;
+    // At a vertex the reversed travel uses the other edge there (of the same free wedge).
+    const bool at_vertex = c.forward ? h == ring.v[c.edge] : h == ring.at(c.edge + 1);
+    if (c.forward && at_vertex) r.edge = (c.edge + n - 1) % n;
+    else if (!c.forward && at_vertex) r.edge = (c.edge + 1) % n;
+    if (at_vertex) go_on_at_vertex(r, edge_end(c));
     return r;
   }
 
@@ -443,7 +518,7 @@ class Run {
         return;
       }
       add_point(end);
-      next_edge(c);
+      step(c);
     }
   }
 

@@ -327,6 +327,10 @@ ShortestPath VisibilityGraph::shortest_path(const ExactPoint2& start, const Exac
 
   const auto t1 = Clock::now();
   const std::size_t total = n + 2;
+  std::vector<const vis::Node*> node_of(total);
+  for (std::size_t k = 0; k < n; ++k) node_of[k] = &m.nodes[static_cast<std::size_t>(m.graph_node[k])];
+  node_of[s] = &extra[0];
+  node_of[t] = &extra[1];
   std::vector<std::size_t> predecessor(total);
   std::vector<double> distance(total, std::numeric_limits<double>::infinity());
   const auto index = boost::get(boost::vertex_index, m.graph);
@@ -344,10 +348,6 @@ ShortestPath VisibilityGraph::shortest_path(const ExactPoint2& start, const Exac
       visitor.goal = t;
       visitor.settled = &result.settled;
       std::vector<double> cost(total, std::numeric_limits<double>::infinity());
-      std::vector<const vis::Node*> node_of(total);
-      for (std::size_t k = 0; k < n; ++k) node_of[k] = &m.nodes[static_cast<std::size_t>(m.graph_node[k])];
-      node_of[s] = &extra[0];
-      node_of[t] = &extra[1];
       boost::astar_search(m.graph, s, EuclideanToGoal(node_of, t),
                           boost::predecessor_map(pred_map).distance_map(dist_map).visitor(visitor).rank_map(
                               boost::make_iterator_property_map(cost.begin(), index)));
@@ -359,8 +359,11 @@ ShortestPath VisibilityGraph::shortest_path(const ExactPoint2& start, const Exac
   if (!reached) return result;
   result.status = PathStatus::found;
   result.length = distance[t];
+  const vis::Node* previous = nullptr;
   for (std::size_t v = t;; v = predecessor[v]) {
-    result.points.push_back(points[v]);
+    // A start or goal at a vertex reaches it by an edge of length zero: list the point once.
+    if (!previous || node_of[v]->qx != previous->qx || node_of[v]->qy != previous->qy) result.points.push_back(points[v]);
+    previous = node_of[v];
     if (v == s) break;
   }
   std::reverse(result.points.begin(), result.points.end());
