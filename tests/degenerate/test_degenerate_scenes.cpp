@@ -26,6 +26,7 @@ const DegenerateCase kCases[] = {
     {"collinear-runs", true}, {"shared-edges", true},    {"pinch", true},
     {"checkerboard", true},   {"start-at-vertex", true}, {"on-edges", true},
     {"slivers", true},        {"island-in-hole", false}, {"collinear-robot", true},
+    {"hit-at-pinch", true},
 };
 
 Scene load(const DegenerateCase& c) {
@@ -98,6 +99,10 @@ TEST_P(Degenerate, BugReachesExactlyWhenAPathExists) {
       EXPECT_TRUE(r.bound_holds) << what;
       if (r.status == PathStatus::found) {
         EXPECT_GE(r.length, shortest.length - 1e-9) << what;
+        // Bug 1 goes once round every obstacle it meets (obstacles meeting at a vertex are one).
+        double perimeters = 0;
+        for (double p : r.perimeters) perimeters += p;
+        if (alg == BugAlgorithm::bug1) EXPECT_GE(r.length, perimeters - 1e-9) << what;
         EXPECT_EQ(r.trace.back(), s.goal->position.approx()) << what;
       }
     }

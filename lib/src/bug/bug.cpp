@@ -416,7 +416,8 @@ class Run {
     for (std::size_t steps = 0;; ++steps) {
       if (steps > 4 * w_.vertex_count() + 4) return fail_leave("lost the way round the obstacle");
       const CPoint end = edge_end(c);
-      const bool closes = on_piece(c.at, end, h);  // never on the first piece: it starts at h
+      // Never on the first piece: it starts at h.
+      const bool closes = on_piece(c.at, end, h) && back_at_hit(c, end, h, from_h);
       const CPoint stop = closes ? h : end;
       // The point of this piece closest to the goal (it may lie inside the edge).
       const CSegment piece(c.at, stop);
@@ -438,7 +439,7 @@ class Run {
     const double perimeter = travelled;
     Cursor back = from_h;
     if (best_at > perimeter - best_at) back = reverse(from_h, h);
-    walk_to(back, best);
+    if (!walk_to(back, best)) return fail_leave("lost the way back to the boundary point closest to the goal");
     if (w_.blocked(best, goal_)) {
       return fail_leave("Bug 1: the goal direction is blocked at the boundary point closest to the goal");
     }
@@ -448,6 +449,7 @@ class Run {
   // Bug 2: along the boundary until an m-line point closer to the goal than h with the goal
   // direction free; failure on coming back to h.
   std::optional<CPoint> bug2(Cursor c, const CPoint& h) {
+    const Cursor from_h = c;
     const FT hd = CGAL::squared_distance(h, goal_);
     const CSegment mline(start_, goal_);
     for (std::size_t steps = 0;; ++steps) {
@@ -457,7 +459,7 @@ class Run {
       // Candidates on this piece, in travel order: the hit point itself (a full loop) and the
       // m-line points on it.
       std::vector<std::pair<CPoint, bool>> events;  // (point, is the hit point)
-      if (on_piece(c.at, end, h)) events.emplace_back(h, true);
+      if (on_piece(c.at, end, h) && back_at_hit(c, end, h, from_h)) events.emplace_back(h, true);
       if (!piece.is_degenerate() && CGAL::do_intersect(piece, mline)) {
         const auto x = CGAL::intersection(piece, mline);
         if (const CPoint* p = boost::get<CPoint>(&*x)) events.emplace_back(*p, false);
@@ -509,17 +511,30 @@ class Run {
   }
 
   // Along the ring from the cursor to the point x on it.
-  void walk_to(Cursor c, const CPoint& x) {
-    if (c.at == x) return;
-    for (std::size_t steps = 0; steps <= 2 * w_.rings()[c.ring].size() + 2; ++steps) {
+  // False when x is not met within one loop of the boundary (a broken invariant: x was found
+  // on this boundary).
+  bool walk_to(Cursor c, const CPoint& x) {
+    if (c.at == x) return true;
+    for (std::size_t steps = 0; steps <= 2 * w_.vertex_count() + 2; ++steps) {
       const CPoint end = edge_end(c);
       if (on_piece(c.at, end, x)) {
         add_point(x);
-        return;
+        return true;
       }
       add_point(end);
       step(c);
     }
+    return false;
+  }
+
+  // Coming to the hit point h along a piece ending at `end`: is this the way round back to
+  // where the walk left h? Where obstacles meet at h the walk passes h once per free wedge
+  // there, and only the pass that goes on along the edge it started with closes the loop.
+  bool back_at_hit(const Cursor& c, const CPoint& end, const CPoint& h, const Cursor& from_h) const {
+    if (end != h || !w_.occurrences(h)) return true;
+    Cursor next = c;
+    next_edge(next);
+    return next.ring == from_h.ring && next.edge == from_h.edge;
   }
 
   std::optional<CPoint> fail_leave(const std::string& why) {
