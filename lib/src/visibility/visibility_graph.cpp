@@ -68,16 +68,16 @@ struct StopAtGoal : Base {
 
 // Euclidean distance from the exact coordinate differences. The doubles of nearby points far
 // from the origin (1e9 + 1e-6 and 1e9 + 2e-6) differ by up to 10 % from their exact difference;
-// the rounded exact difference is within one unit in the last place.
+// the exact difference rounded to the nearest double is within half a unit in the last place.
 double exact_distance(const vis::Node& a, const vis::Node& b) {
   // The doubles suffice when their errors are below 2^-45 of the difference (the usual case).
   const double dx = a.x - b.x, dy = a.y - b.y;
   if (a.err + b.err <= 0x1p-45 * std::max(std::fabs(dx), std::fabs(dy))) return std::hypot(dx, dy);
   thread_local mpq_class d;
   d = a.qx - b.qx;
-  const double exact_dx = d.get_d();
+  const double exact_dx = detail::nearest_double(d);
   d = a.qy - b.qy;
-  return std::hypot(exact_dx, d.get_d());
+  return std::hypot(exact_dx, detail::nearest_double(d));
 }
 
 // A*'s heuristic: the straight-line distance to the goal, from exact differences like the
