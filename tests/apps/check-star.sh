@@ -39,7 +39,7 @@ awk -v n="$n" '$1 == "obstacle" && FILENAME == ARGV[1] { a = $0 }
 
 # cspace-overlap: the area of star ∩ [995, 1005] x [-1, 1] by Sutherland-Hodgman in awk.
 area=$(awk '
-  function clip(a, b, c, inside_is_ge,   m, i, j, px, py, qx, qy, pin, qin, t, k) {
+  function clip(a, c, inside_is_ge,   m, i, j, px, py, qx, qy, pv, qv, pin, qin, t, k) {
     # Keeps the part with coordinate a (1: x, 2: y) >= c (inside_is_ge) or <= c.
     m = 0
     for (i = 1; i <= cn; i++) {
@@ -59,7 +59,7 @@ area=$(awk '
   $1 == "obstacle" {
     cn = 0
     for (i = 3; i < NF; i += 2) { cn++; cx[cn] = $i; cy[cn] = $(i + 1) }
-    clip(2, 0, -1, 1); clip(1, 0, 1005, 0); clip(2, 0, 1, 0); clip(1, 0, 995, 1)
+    clip(2, -1, 1); clip(1, 1005, 0); clip(2, 1, 0); clip(1, 995, 1)
     s = 0
     for (i = 1; i <= cn; i++) { j = i % cn + 1; s += (cx[i] - 1000) * cy[j] - (cx[j] - 1000) * cy[i] }
     printf "%.6g\n", (s < 0 ? -s : s) / 2

@@ -503,10 +503,10 @@ class Run {
     r.at = h;
     const Ring& ring = w_.rings()[c.ring];
     // At a vertex the reversed travel uses the other edge there (of the same free wedge).
-    const bool at_vertex = c.forward ? h == ring.v[c.edge] : h == ring.at(c.edge + 1);
-    if (c.forward && at_vertex) r.edge = (c.edge + n - 1) % n;
-    else if (!c.forward && at_vertex) r.edge = (c.edge + 1) % n;
-    if (at_vertex) go_on_at_vertex(r, edge_end(c));
+    if (h == (c.forward ? ring.v[c.edge] : ring.at(c.edge + 1))) {
+      r.edge = c.forward ? (c.edge + n - 1) % n : (c.edge + 1) % n;
+      go_on_at_vertex(r, edge_end(c));
+    }
     return r;
   }
 
