@@ -69,6 +69,15 @@ TEST(Decimal, RejectsNonNumbersAndNonFiniteValues) {
   EXPECT_THROW(Decimal::from_double(std::nan("")), InvalidArgument);
 }
 
+TEST(Decimal, CoordinateRangeEndsExactlyAt1e100) {
+  for (const char* in : {"0", "1e-300", "1e100", "-1e100", "10e99", "9.999999999999999999e99", "-123.5"}) {
+    EXPECT_TRUE(within_coordinate_range(Decimal::parse(in))) << in;
+  }
+  for (const char* out : {"1.0000000000000000001e100", "-1.1e100", "2e100", "99e99", "1e101", "1e308"}) {
+    EXPECT_FALSE(within_coordinate_range(Decimal::parse(out))) << out;
+  }
+}
+
 TEST(Decimal, CompareOrdersExactly) {
   EXPECT_LT(Decimal::parse("0.3"), Decimal::parse("0.30000000000000000001"));
   EXPECT_LT(Decimal::parse("-2"), Decimal::parse("-1.99"));

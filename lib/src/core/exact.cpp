@@ -220,8 +220,11 @@ Decimal operator*(const Decimal& a, const Decimal& b) {
 std::ostream& operator<<(std::ostream& os, const Decimal& d) { return os << d.to_string(); }
 
 bool within_coordinate_range(const Decimal& d) {
-  static const Decimal limit = Decimal::parse("1e100");
-  return compare(d.sign() < 0 ? -d : d, limit) <= 0;
+  // |d| = digits · 10^e lies in [10^(k - 1 + e), 10^(k + e)) for k digits, and the digits have
+  // no leading zero: at most 1e100 means k - 1 + e < 100, or the digits "1" exactly at 1e100.
+  if (d.sign() == 0) return true;
+  const std::int64_t top = static_cast<std::int64_t>(d.digits().size()) - 1 + d.exponent();
+  return top < 100 || (top == 100 && d.digits() == "1");
 }
 
 void check_coordinate_range(const Decimal& d) {

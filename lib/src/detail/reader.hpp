@@ -16,7 +16,10 @@ namespace cspace::detail {
 /// Throws ParseError at `token`.
 [[noreturn]] void fail_at(const std::string& path, std::size_t line, const Token& token,
                           const std::string& message);
-/// The number in `token`; ParseError at the token when it is not a finite decimal.
+/// The number in `text`: a finite decimal within ±1e100 (within_coordinate_range()), or
+/// InvalidArgument naming the text.
+Decimal parse_number_text(std::string_view text);
+/// The number in `token`; ParseError at the token when parse_number_text() refuses it.
 Decimal parse_number(const std::string& path, std::size_t line, const Token& token);
 /// Throws ParseError at 1:1 "file is empty" when `text` holds nothing but whitespace.
 void reject_blank(std::string_view text, const std::string& path);

@@ -11,15 +11,18 @@ void fail_at(const std::string& path, std::size_t line, const Token& token,
   throw ParseError(path, line, token.column, message);
 }
 
+Decimal parse_number_text(std::string_view text) {
+  Decimal d = Decimal::parse(text);
+  if (!within_coordinate_range(d)) throw InvalidArgument(quoted(text) + " is too large: cspace takes numbers up to ±1e100");
+  return d;
+}
+
 Decimal parse_number(const std::string& path, std::size_t line, const Token& token) {
-  Decimal d;
   try {
-    d = Decimal::parse(token.text);
+    return parse_number_text(token.text);
   } catch (const InvalidArgument& e) {
     fail_at(path, line, token, e.what());
   }
-  if (!within_coordinate_range(d)) fail_at(path, line, token, quoted(token.text) + " is too large: cspace takes numbers up to ±1e100");
-  return d;
 }
 
 void reject_blank(std::string_view text, const std::string& path) {

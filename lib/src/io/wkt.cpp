@@ -20,13 +20,7 @@ namespace boost::geometry::detail {
 // exact value instead of rounding through double.
 template <>
 struct coordinate_cast<cspace::Decimal> {
-  static cspace::Decimal apply(const std::string& source) {
-    cspace::Decimal d = cspace::Decimal::parse(source);
-    if (!cspace::within_coordinate_range(d)) {
-      throw cspace::InvalidArgument(cspace::detail::quoted(source) + " is too large: cspace takes numbers up to ±1e100");
-    }
-    return d;
-  }
+  static cspace::Decimal apply(const std::string& source) { return cspace::detail::parse_number_text(source); }
 };
 }  // namespace boost::geometry::detail
 

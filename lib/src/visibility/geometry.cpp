@@ -34,17 +34,14 @@ Geometry::Geometry(const std::vector<Node>& base, const std::vector<Edge>& edges
     edge_xy_.push_back({xy_[static_cast<std::size_t>(edge.a)].x, xy_[static_cast<std::size_t>(edge.a)].y,
                         xy_[static_cast<std::size_t>(edge.b)].x, xy_[static_cast<std::size_t>(edge.b)].y});
   }
-  incidence_start_.reserve(xy_.size() + 1);
-  incidence_start_.push_back(0);
+  // A geometry without edges (compute_turns needs only the points) has no incidences.
+  incidence_start_.assign(1, 0);
   for (int v = 0; v < static_cast<int>(xy_.size()); ++v) {
-    // A geometry without edges (compute_turns needs only the points) has no incidences.
-    if (edges.empty()) {
-      incidence_start_.push_back(0);
-      continue;
-    }
-    for (int e : node(v).edges) {
-      const Edge& edge = edges[static_cast<std::size_t>(e)];
-      incidence_.push_back({e, edge.a == v ? edge.b : edge.a});
+    if (!edges.empty()) {
+      for (int e : node(v).edges) {
+        const Edge& edge = edges[static_cast<std::size_t>(e)];
+        incidence_.push_back({e, edge.a == v ? edge.b : edge.a});
+      }
     }
     incidence_start_.push_back(incidence_.size());
   }

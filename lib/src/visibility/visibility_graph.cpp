@@ -107,7 +107,8 @@ struct VisibilityGraph::Impl {
   std::vector<int> graph_vertex;  // node -> graph vertex, -1 when not in the graph
   std::vector<int> graph_node;    // graph vertex -> node
   std::vector<Point2> vertex_points;  // graph vertex positions
-  mutable std::vector<Point2> points; // the same, then the current query's start and goal
+  // The node of each graph vertex, then of the current query's start and goal.
+  mutable std::vector<const vis::Node*> vertex_nodes;
   std::vector<std::pair<std::size_t, std::size_t>> edges;
   double build_seconds = 0.0, visibility_seconds = 0.0;
   mutable Graph graph;            // graph vertices, then two slots for start and goal
@@ -261,13 +262,14 @@ VisibilityGraph::VisibilityGraph(const Scene& scene_in, const VisibilityOptions&
   m.free = free_space(m.scene, m.robot, m.theta);
   m.extract_boundary();
   m.find_edges();
-  for (int v : m.graph_node) m.vertex_points.push_back(approx(m.nodes[static_cast<std::size_t>(v)]));
-  m.points = m.vertex_points;
+  for (int v : m.graph_node) {
+    m.vertex_nodes.push_back(&m.nodes[static_cast<std::size_t>(v)]);
+    m.vertex_points.push_back(approx(*m.vertex_nodes.back()));
+  }
   const std::size_t n = m.graph_node.size();
   m.graph = Graph(n + 2);
-  auto node_of = [&](std::size_t k) -> const vis::Node& { return m.nodes[static_cast<std::size_t>(m.graph_node[k])]; };
-  for (const auto& [u, v] : m.edges) boost::add_edge(u, v, exact_distance(node_of(u), node_of(v)), m.graph);
-  m.points.resize(n + 2);
+  for (const auto& [u, v] : m.edges) boost::add_edge(u, v, exact_distance(*m.vertex_nodes[u], *m.vertex_nodes[v]), m.graph);
+  m.vertex_nodes.resize(n + 2);
   m.build_seconds = seconds_since(t0);
 }
 
@@ -302,9 +304,9 @@ ShortestPath VisibilityGraph::shortest_path(const ExactPoint2& start, const Exac
   const std::size_t s = n, t = n + 1;
   boost::clear_vertex(s, m.graph);
   boost::clear_vertex(t, m.graph);
-  std::vector<Point2>& points = m.points;
-  points[s] = start.approx();
-  points[t] = goal.approx();
+  std::vector<const vis::Node*>& node_of = m.vertex_nodes;
+  node_of[s] = &extra[0];
+  node_of[t] = &extra[1];
   {
     const vis::Geometry g(m.nodes, m.boundary, extra);
     std::vector<char> visible(static_cast<std::size_t>(g.size()));
@@ -327,10 +329,6 @@ ShortestPath VisibilityGraph::shortest_path(const ExactPoint2& start, const Exac
 
   const auto t1 = Clock::now();
   const std::size_t total = n + 2;
-  std::vector<const vis::Node*> node_of(total);
-  for (std::size_t k = 0; k < n; ++k) node_of[k] = &m.nodes[static_cast<std::size_t>(m.graph_node[k])];
-  node_of[s] = &extra[0];
-  node_of[t] = &extra[1];
   std::vector<std::size_t> predecessor(total);
   std::vector<double> distance(total, std::numeric_limits<double>::infinity());
   const auto index = boost::get(boost::vertex_index, m.graph);
@@ -362,7 +360,7 @@ ShortestPath VisibilityGraph::shortest_path(const ExactPoint2& start, const Exac
   const vis::Node* previous = nullptr;
   for (std::size_t v = t;; v = predecessor[v]) {
     // A start or goal at a vertex reaches it by an edge of length zero: list the point once.
-    if (!previous || node_of[v]->qx != previous->qx || node_of[v]->qy != previous->qy) result.points.push_back(points[v]);
+    if (!previous || node_of[v]->qx != previous->qx || node_of[v]->qy != previous->qy) result.points.push_back(approx(*node_of[v]));
     previous = node_of[v];
     if (v == s) break;
   }
