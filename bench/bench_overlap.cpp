@@ -75,6 +75,34 @@ BENCHMARK(BM_MinkowskiNonConvex)
                     static_cast<int>(MinkowskiMethod::convex_pieces)}})
     ->Unit(benchmark::kMillisecond);
 
+// One exact rotation, and one rotated C-obstacle (a rectangle and the box robot), by heading:
+// a typical heading, and the worst family for rational approximations, headings next to an axis
+// (CGAL's Stern-Brocot walk took seconds at 1e-5 degrees and did not finish closer).
+const double kHeadings[] = {37.3, 1e-5, 90.0 - 1e-12, 180.0 + 1e-9};
+const char* const kHeadingNames[] = {"typical 37.3 deg", "1e-5 deg from the axis", "1e-12 deg below 90",
+                                     "1e-9 deg above 180"};
+
+void BM_Rotation(benchmark::State& state) {
+  const double theta = kHeadings[state.range(0)];
+  for (auto _ : state) {
+    const ExactRotation r = exact_rotation(theta);
+    benchmark::DoNotOptimize(r.half_tangent);
+  }
+  state.SetLabel(kHeadingNames[state.range(0)]);
+}
+BENCHMARK(BM_Rotation)->DenseRange(0, 3)->Unit(benchmark::kMicrosecond);
+
+void BM_RotatedCObstacle(benchmark::State& state) {
+  const double theta = kHeadings[state.range(0)];
+  const Polygon obstacle = make_rectangle(Decimal(3), Decimal(3), Decimal(1), Decimal(4));
+  for (auto _ : state) {
+    const Region q = cobstacle({obstacle, {}}, box_robot(), theta);
+    benchmark::DoNotOptimize(q.vertex_count());
+  }
+  state.SetLabel(kHeadingNames[state.range(0)]);
+}
+BENCHMARK(BM_RotatedCObstacle)->DenseRange(0, 3)->Unit(benchmark::kMicrosecond);
+
 }  // namespace
 
 BENCHMARK_MAIN();

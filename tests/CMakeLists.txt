@@ -3,6 +3,9 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 find_program(CSPACE_XMLLINT xmllint REQUIRED)
+# The rotation test computes angles independently with MPFR (a CGAL dependency, so present).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CSPACE_TEST_MPFR REQUIRED IMPORTED_TARGET mpfr gmpxx)
 
 add_executable(cspace_tests
   bug/test_bug.cpp
@@ -13,6 +16,7 @@ add_executable(cspace_tests
   cspace/test_minkowski.cpp
   cspace/test_overlap.cpp
   cspace/test_region.cpp
+  cspace/test_rotation.cpp
   grid/test_grid.cpp
   io/test_scene_reader.cpp
   io/test_errors.cpp
@@ -22,7 +26,7 @@ add_executable(cspace_tests
   svg/test_svg.cpp
   visibility/test_visibility_graph.cpp
 )
-target_link_libraries(cspace_tests PRIVATE cspace::cspace GTest::gtest_main)
+target_link_libraries(cspace_tests PRIVATE cspace::cspace GTest::gtest_main PkgConfig::CSPACE_TEST_MPFR)
 target_include_directories(cspace_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(cspace_tests PRIVATE
   CSPACE_DATA_DIR="${PROJECT_SOURCE_DIR}/data"

@@ -143,15 +143,7 @@ TEST(Minkowski, HolesSurviveAndAgreeAcrossMethods) {
   EXPECT_GT(holes_kept, 10);  // the test exercises sums that keep holes
 }
 
-TEST(Minkowski, ExactRotationsAreCongruentAndClose) {
-  for (double theta : {0.0, 90.0, -90.0, 180.0, 270.0, 360.0}) {
-    EXPECT_EQ(exact_rotation(theta).error_bound, 0.0) << theta;
-  }
-  for (double theta : {30.0, 45.0, 12.345, -170.0, 1000.0}) {
-    const ExactRotation r = exact_rotation(theta);
-    EXPECT_NEAR(r.actual_degrees, theta, 1e-6) << theta;
-    EXPECT_LE(r.error_bound, kRotationTolerance);
-  }
+TEST(Minkowski, RotatedCObstaclesHaveTheMixedArea) {
   // Unit square S against the same square rotated by θ: area(S ⊕ −R(θ)S) = 2 + 2 V(S, R(θ)S)
   // with mixed area V = |cos θ| + |sin θ|, which checks the exact rotation end to end.
   const Polygon square{{pt("0", "0"), pt("1", "0"), pt("1", "1"), pt("0", "1")}};
@@ -161,7 +153,6 @@ TEST(Minkowski, ExactRotationsAreCongruentAndClose) {
     EXPECT_NEAR(cobstacle({square, {}}, square, theta).area(), expected, 1e-8) << theta;
   }
   EXPECT_FALSE(same_region(cobstacle({square, {}}, square, 30.0), cobstacle({square, {}}, square, 0.0)));
-  EXPECT_THROW(exact_rotation(std::nan("")), InvalidArgument);
 }
 
 TEST(Minkowski, CObstacleIsObstaclePlusReflectedRobot) {

@@ -92,8 +92,10 @@ TEST(Overlap, OrientationSweepFindsTheHeadingThatOpensAPassage) {
   EXPECT_FALSE(p.closed_passage(2));  // upright: 0.1 wide
   EXPECT_TRUE(p.closed_passage(3));
   EXPECT_TRUE(p.opens_at_some_heading());
-  EXPECT_EQ(r.rotations[1].error_bound, kRotationTolerance);
-  EXPECT_EQ(r.rotations[2].error_bound, 0.0);
+  // One rotation reported per heading, in order (their accuracy is tested in test_rotation.cpp
+  // against MPFR).
+  ASSERT_EQ(r.rotations.size(), 4u);
+  for (std::size_t k = 0; k < 4; ++k) EXPECT_EQ(r.rotations[k].requested_degrees, sweep.thetas_degrees[k]);
 }
 
 TEST(Overlap, IntersectingObstaclesAlwaysHaveIntersectingCObstacles) {

@@ -7,6 +7,8 @@
 #include <cspace/region.hpp>
 #include <cspace/scene.hpp>
 
+#include <cstdint>
+
 namespace cspace {
 
 /// How minkowski_sum() computes a sum.
@@ -27,19 +29,32 @@ enum class MinkowskiMethod {
 CSPACE_EXPORT Region minkowski_sum(const PolygonWithHoles& a, const PolygonWithHoles& b,
                                    MinkowskiMethod method = MinkowskiMethod::automatic);
 
-/// An exact rotation: sin = s / d and cos = c / d with s² + c² = d², within `error` radians of
-/// the requested angle (CGAL rational_rotation_approximation; multiples of 90° are exact).
+/// The exact rotation cspace uses for a heading. Multiples of 90° are exact. Any other heading
+/// θ is split into a whole number q of quarter turns and a rest φ = θ − 90°·q in [−45°, 45°]
+/// (exactly, by IEEE remainder); the half-angle tangent t = tan(φ/2) is rounded to the nearest
+/// multiple of 2⁻⁴⁰, t = n / 2⁴⁰, and the rotation by φ is
+/// sin = 2t / (1 + t²), cos = (1 − t²) / (1 + t²), exactly on the unit circle (the rational
+/// parametrisation of the circle), so a rotated robot stays exactly congruent. The angle of
+/// that rotation is 90°·q + 2·atan(t): it differs from θ by at most 2·|Δt| ≤ 9.1e-13 rad
+/// (rounding t costs at most 2⁻⁴¹, tan in doubles at most a few 1e-16, and d(2 atan t)/dt ≤ 2),
+/// which kRotationTolerance (1e-12 rad) states. Cost: one tan and a few integer products,
+/// the same for every heading (no search, nothing that slows down near the axes).
 struct ExactRotation {
   double requested_degrees = 0.0;  ///< the angle asked for
-  double actual_degrees = 0.0;     ///< the angle of the rational rotation used
-  double error_bound = 0.0;        ///< guaranteed bound on |actual - requested|, radians
+  double actual_degrees = 0.0;     ///< the angle of the rotation used (nearest double), in the caller's range
+  double error_bound = 0.0;        ///< guaranteed bound on |actual − requested|, radians: 0 or kRotationTolerance
+  int quarter_turns = 0;           ///< q mod 4, in 0..3
+  /// n: the half-angle tangent of the rest is exactly n / kHalfTangentDenominator, |n| ≤ 2³⁹.
+  std::int64_t half_tangent = 0;
 };
 
-/// Largest rotation error allowed, in radians: rotated robots stay congruent (the rotation is
-/// exactly orthogonal) and within this much of the requested heading.
-inline constexpr double kRotationTolerance = 1e-9;
+/// The denominator of ExactRotation::half_tangent: 2⁴⁰.
+inline constexpr std::int64_t kHalfTangentDenominator = std::int64_t{1} << 40;
 
-/// Describes the exact rotation cspace uses for `theta_degrees`.
+/// Guaranteed bound on the angle error of every exact rotation, in radians (see ExactRotation).
+inline constexpr double kRotationTolerance = 1e-12;
+
+/// The exact rotation cspace uses for `theta_degrees`; InvalidArgument unless it is finite.
 CSPACE_EXPORT ExactRotation exact_rotation(double theta_degrees);
 
 /// The configuration-space obstacle of `obstacle` for the robot `robot` (body frame, reference

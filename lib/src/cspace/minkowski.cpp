@@ -6,13 +6,11 @@
 #include "detail/cobstacle.hpp"
 #include "detail/region_impl.hpp"
 
-#include <CGAL/Gmpz.h>
 #include <CGAL/box_intersection_d.h>
 #include <CGAL/Polygon_set_2.h>
 #include <CGAL/Polygon_triangulation_decomposition_2.h>
 #include <CGAL/convex_hull_2.h>
 #include <CGAL/minkowski_sum_2.h>
-#include <CGAL/rational_rotation.h>
 
 #include <cmath>
 #include <optional>
@@ -108,38 +106,48 @@ Region minkowski_sum_exact(const CPolygonWithHoles& a, const CPolygonWithHoles& 
 
 RationalRotation rational_rotation(double theta_degrees) {
   if (!std::isfinite(theta_degrees)) throw InvalidArgument("heading must be a finite angle");
-  double t = std::fmod(theta_degrees, 360.0);
-  if (t < 0) t += 360.0;
   RationalRotation r;
-  r.info.requested_degrees = theta_degrees;
-  // Multiples of 90 degrees are exact with integer sine and cosine.
-  if (t == 0.0 || t == 90.0 || t == 180.0 || t == 270.0) {
-    const int quarter = static_cast<int>(t / 90.0);
-    const int sines[4] = {0, 1, 0, -1};
-    const int cosines[4] = {1, 0, -1, 0};
-    r.sin = sines[quarter];
-    r.cos = cosines[quarter];
-    r.info.actual_degrees = theta_degrees;
-    r.info.error_bound = 0.0;
+  ExactRotation& info = r.info;
+  info.requested_degrees = theta_degrees;
+  // θ = 90°·quotient + rest with |rest| ≤ 45°; IEEE remainder is exact, and remquo gives the
+  // quotient's low bits, which are all a quarter-turn count needs.
+  int quotient = 0;
+  const double rest = std::remquo(theta_degrees, 90.0, &quotient);
+  info.quarter_turns = ((quotient % 4) + 4) % 4;
+  // t = tan(rest / 2) in doubles (within a few 1e-16: |rest / 2| ≤ 22.5°, where tan is tame),
+  // rounded to a multiple of 2^-40; scaling by a power of two and llround are exact.
+  const double t = std::tan(rest * (kPi / 360.0));
+  const std::int64_t n = std::llround(std::ldexp(t, 40));
+  info.half_tangent = n;
+  // sin = 2nM / (M² + n²), cos = (M² − n²) / (M² + n²) with M = 2^40: integers below 2^81.
+  const mpz_class m = mpz_class(1) << 40;
+  const mpz_class nz = static_cast<long>(n);
+  const mpz_class d = m * m + nz * nz;
+  FT::ET s(mpz_class(2 * nz * m), d), c(mpz_class(m * m - nz * nz), d);
+  s.canonicalize();
+  c.canonicalize();
+  FT sin_rest(s), cos_rest(c);
+  // Then the quarter turns: (sin, cos)(φ + 90°) = (cos φ, −sin φ).
+  for (int k = 0; k < info.quarter_turns; ++k) {
+    FT next_sin = cos_rest;
+    cos_rest = -sin_rest;
+    sin_rest = next_sin;
+  }
+  r.sin = sin_rest;
+  r.cos = cos_rest;
+  if (n == 0) {
+    // Exactly the quarter turns: the rest was 0, or so small that the nearest t is 0.
+    info.error_bound = rest == 0.0 ? 0.0 : kRotationTolerance;
+    info.actual_degrees = theta_degrees - rest;
     return r;
   }
-  CGAL::Gmpz s, c, d;
-  const CGAL::Gmpz eps_num(1), eps_den(1000000000);  // kRotationTolerance = 1e-9
-  CGAL::rational_rotation_approximation(t * kPi / 180.0, s, c, d, eps_num, eps_den);
-  auto ratio = [&](const CGAL::Gmpz& numerator) {
-    FT::ET q(mpz_class(numerator.mpz()), mpz_class(d.mpz()));
-    q.canonicalize();
-    return FT(q);
-  };
-  r.sin = ratio(s);
-  r.cos = ratio(c);
-  const double actual = std::atan2(CGAL::to_double(r.sin), CGAL::to_double(r.cos)) * 180.0 / kPi;
-  // Report the heading in the caller's range: requested plus the (tiny) rotation error.
-  double delta = actual - t;
-  if (delta > 180.0) delta -= 360.0;
-  if (delta < -180.0) delta += 360.0;
-  r.info.actual_degrees = theta_degrees + delta;
-  r.info.error_bound = kRotationTolerance;
+  // The angle used differs from the request by 2 atan(t') − rest (radians), t' = n / M: tiny, so
+  // report it as the requested angle plus that difference (in doubles: a description, the bound
+  // is what is guaranteed).
+  const double used_half = std::atan(std::ldexp(static_cast<double>(n), -40));
+  const double delta_degrees = (used_half - rest * (kPi / 360.0)) * (360.0 / kPi);
+  info.actual_degrees = theta_degrees + delta_degrees;
+  info.error_bound = kRotationTolerance;
   return r;
 }
 
@@ -280,20 +288,23 @@ std::optional<Region> box_with_disjoint_holes(const CPolygon& box, const std::ve
 
 }  // namespace
 
-Region free_space(const Scene& scene, const Polygon& robot, double theta_degrees) {
+namespace detail {
+
+CSpace build_cspace(const Scene& scene, const Polygon& robot, double theta_degrees) {
   if (!scene.bounds && scene.enclosures.empty()) {
     throw InvalidArgument("free space needs bounds or enclosures: without them it is unbounded");
   }
   if (!robot.vertices.empty()) validate(PolygonWithHoles{robot, {}}, "robot");
-  const detail::RationalRotation rotation = detail::rational_rotation(theta_degrees);
-  const CPolygon reflected = detail::reflected_robot(robot, rotation);
+  CSpace out;
+  out.rotation = rational_rotation(theta_degrees);
+  const CPolygon reflected = reflected_robot(robot, out.rotation);
 
   std::optional<Region> workspace;
   if (scene.bounds) {
     // The robot at p stays inside [xmin, xmax] when xmin <= p + min(R.x) and p + max(R.x) <= xmax;
     // R = −reflected, so min(R.x) = −max(reflected.x).
-    FT x0 = detail::to_ft(scene.bounds->min.x), y0 = detail::to_ft(scene.bounds->min.y);
-    FT x1 = detail::to_ft(scene.bounds->max.x), y1 = detail::to_ft(scene.bounds->max.y);
+    FT x0 = to_ft(scene.bounds->min.x), y0 = to_ft(scene.bounds->min.y);
+    FT x1 = to_ft(scene.bounds->max.x), y1 = to_ft(scene.bounds->max.y);
     if (!reflected.is_empty()) {
       x0 += reflected.right_vertex()->x();
       x1 += reflected.left_vertex()->x();
@@ -311,14 +322,24 @@ Region free_space(const Scene& scene, const Polygon& robot, double theta_degrees
     const Region enclosed = Region::union_of(inside);
     workspace = workspace ? workspace->intersected(enclosed) : enclosed;
   }
-  std::vector<Region> blocked;
+  out.blocked.reserve(scene.obstacles.size());
   for (const Obstacle& o : scene.obstacles) {
-    blocked.push_back(detail::cobstacle_exact(detail::oriented(detail::to_cgal(o.shape)), reflected));
+    out.blocked.push_back(cobstacle_exact(oriented(to_cgal(o.shape)), reflected));
   }
   if (scene.enclosures.empty() && workspace->components() == 1) {
-    if (auto quick = box_with_disjoint_holes(workspace->impl().polygons[0].outer_boundary(), blocked)) return *quick;
+    if (auto quick = box_with_disjoint_holes(workspace->impl().polygons[0].outer_boundary(), out.blocked)) {
+      out.free = *quick;
+      return out;
+    }
   }
-  return workspace->subtracted(Region::union_of(blocked));
+  out.free = workspace->subtracted(Region::union_of(out.blocked));
+  return out;
+}
+
+}  // namespace detail
+
+Region free_space(const Scene& scene, const Polygon& robot, double theta_degrees) {
+  return detail::build_cspace(scene, robot, theta_degrees).free;
 }
 
 Region cobstacle(const PolygonWithHoles& obstacle, const Polygon& robot, double theta_degrees) {

@@ -16,7 +16,7 @@ struct RationalRotation {
   ExactRotation info;
 };
 
-/// The rotation cspace uses for a heading (multiples of 90° exact, else within 1e-9).
+/// The rotation cspace uses for a heading (see ExactRotation).
 RationalRotation rational_rotation(double theta_degrees);
 /// −R(θ)·robot as a counter-clockwise exact polygon (empty for a point robot).
 CPolygon reflected_robot(const Polygon& robot, const RationalRotation& rotation);
@@ -25,6 +25,16 @@ Region cobstacle_exact(const CPolygonWithHoles& obstacle, const CPolygon& reflec
 /// Convex pieces covering an oriented polygon with holes (itself when convex, else a
 /// constrained triangulation), counter-clockwise.
 std::vector<CPolygon> convex_pieces(const CPolygonWithHoles& polygon);
+/// A robot's C-space at one heading: the rotation (computed once), each obstacle's C-obstacle
+/// (computed once, in scene order) and the free space they leave.
+struct CSpace {
+  RationalRotation rotation;
+  std::vector<Region> blocked;
+  Region free;
+};
+/// The C-space of `robot` (no vertices: a point) at `theta_degrees` in a scene with bounds or
+/// enclosures (InvalidArgument otherwise, or for an invalid robot).
+CSpace build_cspace(const Scene& scene, const Polygon& robot, double theta_degrees);
 /// The sum of two oriented polygons with holes by the given method.
 Region minkowski_sum_exact(const CPolygonWithHoles& a, const CPolygonWithHoles& b,
                            MinkowskiMethod method);

@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory_resource>
+#include <set>
 
 namespace cspace::detail::vis {
 namespace {
@@ -171,12 +173,48 @@ struct Direction {
   int sign;
 };
 
+class ArcSweep;
+
+// An active edge in the sweep's balanced tree, nearest to p first. The edge id is mutable: when
+// one edge ends where the next begins (a boundary chain going on), the new edge takes the old
+// one's place, which keeps the order.
+struct Slot {
+  mutable int edge;
+};
+// A point on the current ray, as a search key: edges that meet the ray before it or pass through
+// it come first.
+struct RayPoint {
+  int node;
+};
+// An edge starting at `node` on the current ray, as a search key for its insertion.
+struct Insertion {
+  int node, edge;
+};
+
+// The order of the active edges along the current ray (Lee's sweep keeps them in a balanced
+// search tree, so every event costs O(log n) however many edges cross the ray).
+struct ActiveOrder {
+  using is_transparent = void;
+  ArcSweep* sweep;
+  bool operator()(const Slot& a, const Slot& b) const;
+  bool operator()(const Slot& a, const RayPoint& x) const;
+  bool operator()(const Slot& a, const Insertion& x) const;
+};
+using ActiveSet = std::pmr::set<Slot, ActiveOrder>;
+
 // Buffers reused from one sweep to the next on the same thread (no allocation per source).
 struct Scratch {
-  std::vector<int> targets, order, active;
-  std::vector<std::pair<double, int>> keyed;
+  std::vector<int> targets, order;
+  struct Keyed {
+    double key, distance;
+    int node;
+    bool operator<(const Keyed& o) const { return key < o.key || (key == o.key && distance < o.distance); }
+  };
+  std::vector<Keyed> keyed;
   std::vector<char> half, is_active;
   std::vector<signed char> side_of_p;
+  std::vector<ActiveSet::iterator> where;  // per edge, its slot while active
+  std::pmr::unsynchronized_pool_resource pool;  // tree nodes, reused from sweep to sweep
 };
 
 // One sweep over the closed arc from `from` counter-clockwise to `to` (the whole circle when
@@ -186,10 +224,11 @@ class ArcSweep {
   ArcSweep(const Geometry& g, int p, const std::vector<char>& excluded, std::vector<char>& visible,
            const std::vector<int>& targets, Scratch& scratch)
       : g_(g), p_(p), excluded_(excluded), visible_(visible), targets_(targets), half_(scratch.half),
-        side_of_p_(scratch.side_of_p), is_active_(scratch.is_active), active_(scratch.active),
-        order_(scratch.order), keyed_(scratch.keyed) {
+        side_of_p_(scratch.side_of_p), is_active_(scratch.is_active), where_(scratch.where),
+        active_(ActiveOrder{this}, &scratch.pool), order_(scratch.order), keyed_(scratch.keyed) {
     side_of_p_.assign(g.edges().size(), 2);
     is_active_.assign(g.edges().size(), 0);
+    where_.resize(g.edges().size());
   }
 
   // Sweeps the closed arc from `from` counter-clockwise to `to` (or the whole circle). With
@@ -253,13 +292,14 @@ class ArcSweep {
     return g_.compare_xy(p_, a) == g_.compare_xy(a, b);  // same ray: the nearer one first
   }
 
-  // Sort by a double pseudo-angle measured from `from`, then let an exact insertion pass repair
-  // the near-ties the doubles got wrong: O(n log n) double work plus O(n + inversions) exact.
+  // Sort by a double pseudo-angle measured from `from` (ties by distance, so points on one ray
+  // come nearly in order), then let an exact insertion pass repair the near-ties the doubles got
+  // wrong: O(n log n) double work plus O(n + inversions) exact.
   void sort_by_angle(std::vector<int>& order) {
     const Geometry::XY& o = g_.xy(p_);
     const Geometry::XY& r = g_.xy(from_.node);
     const double rx = from_.sign * (r.x - o.x), ry = from_.sign * (r.y - o.y);
-    std::vector<std::pair<double, int>>& keyed = keyed_;
+    std::vector<Scratch::Keyed>& keyed = keyed_;
     keyed.clear();
     for (int w : order) {
       const double dx = g_.xy(w).x - o.x, dy = g_.xy(w).y - o.y;
@@ -269,10 +309,10 @@ class ArcSweep {
       const bool first_half = half_[static_cast<std::size_t>(w)] == 0;
       if (first_half && key > 3) key -= 4;
       if (!first_half && key < 1) key += 4;
-      keyed.emplace_back(key, w);
+      keyed.push_back({key, dx * dx + dy * dy, w});
     }
     std::sort(keyed.begin(), keyed.end());
-    for (std::size_t i = 0; i < keyed.size(); ++i) order[i] = keyed[i].second;
+    for (std::size_t i = 0; i < keyed.size(); ++i) order[i] = keyed[i].node;
     for (std::size_t i = 1; i < order.size(); ++i) {
       const int w = order[i];
       std::size_t j = i;
@@ -303,26 +343,36 @@ class ArcSweep {
     return (sa != 0 ? sa : sb) == p_side(e2);  // s on p's side of t's line
   }
 
-  // The active edges, nearest first: few edges cross a ray, so a sorted vector beats a tree.
   void insert(int e) {
-    active_.insert(std::lower_bound(active_.begin(), active_.end(), e, [&](int a, int b) { return in_front(a, b); }), e);
+    where_[static_cast<std::size_t>(e)] = active_.insert(Slot{e}).first;
     is_active_[static_cast<std::size_t>(e)] = 1;
   }
   // Inserting an edge that starts at w on the current ray: edges meeting the ray before w come
   // first; only edges through w (starting there in the same event) need the painter's test.
   void insert_at(int e, int w) {
-    auto it = std::partition_point(active_.begin(), active_.end(), [&](int f) {
-      const int o = g_.side(f, w);
-      return o == 0 ? in_front(f, e) : o != p_side(f);
-    });
-    active_.insert(it, e);
+    const auto it = active_.lower_bound(Insertion{w, e});
+    where_[static_cast<std::size_t>(e)] = active_.emplace_hint(it, Slot{e});
     is_active_[static_cast<std::size_t>(e)] = 1;
   }
   void erase(int e) {
-    active_.erase(std::find(active_.begin(), active_.end(), e));
+    active_.erase(where_[static_cast<std::size_t>(e)]);
     is_active_[static_cast<std::size_t>(e)] = 0;
   }
 
+ public:
+  // The orders ActiveOrder compares by.
+  bool edge_before_edge(int a, int b) { return in_front(a, b); }
+  // Does edge f meet the current ray (through x) before x, or pass through x?
+  bool edge_before_point(int f, int x) {
+    const int o = g_.side(f, x);
+    return o == 0 || o != p_side(f);
+  }
+  bool edge_before_insertion(int f, const Insertion& x) {
+    const int o = g_.side(f, x.node);
+    return o == 0 ? in_front(f, x.edge) : o != p_side(f);
+  }
+
+ private:
   void decide(int w, int previous) {
     visible_[static_cast<std::size_t>(w)] = sees(w, previous);
   }
@@ -333,13 +383,16 @@ class ArcSweep {
     // The segment starts at p, or at the previous point when that lies on the segment.
     const bool after_previous = previous >= 0 && g_.strictly_between(p_, previous, w);
     if (after_previous && !visible_[static_cast<std::size_t>(previous)]) return false;
-    const int from = after_previous ? previous : p_;
-    for (int e : active_) {
-      const int side_p = p_side(e);
+    // Edges meeting the ray up to the previous point were settled when it was seen (they do
+    // not block it, and those through it are its wedges' business): start after them, so a ray
+    // with many points on it costs O(log n) per point, not the number of edges before them.
+    auto it = after_previous ? active_.lower_bound(RayPoint{previous}) : active_.begin();
+    for (; it != active_.end(); ++it) {
+      const int e = it->edge;
       const int side_w = g_.side(e, w);
-      if (side_w == side_p) break;  // meets the ray beyond w, as does every later edge
-      if (side_w == 0) continue;    // passes through w
-      if (from == p_ || g_.side(e, from) == side_p) return false;  // crosses from..w
+      if (side_w == 0) continue;                  // passes through w: w's wedges decide
+      if (side_w == p_side(e)) break;             // meets the ray beyond w, as does every later edge
+      return false;                               // crosses the segment before w
     }
     if (g_.enters_exterior(w, p_)) return false;
     if (!in_free_directions_ && g_.enters_exterior(p_, w)) return false;
@@ -365,7 +418,9 @@ class ArcSweep {
       if (o > 0 && !is_active_[static_cast<std::size_t>(e)]) starting = e, ++starts;
     }
     if (ends == 1 && starts == 1) {
-      *std::find(active_.begin(), active_.end(), ending) = starting;
+      const auto slot = where_[static_cast<std::size_t>(ending)];
+      slot->edge = starting;
+      where_[static_cast<std::size_t>(starting)] = slot;
       is_active_[static_cast<std::size_t>(ending)] = 0;
       is_active_[static_cast<std::size_t>(starting)] = 1;
       return;
@@ -394,10 +449,15 @@ class ArcSweep {
   std::vector<char>& half_;
   std::vector<signed char>& side_of_p_;
   std::vector<char>& is_active_;
-  std::vector<int>& active_;
+  std::vector<ActiveSet::iterator>& where_;
+  ActiveSet active_;
   std::vector<int>& order_;
-  std::vector<std::pair<double, int>>& keyed_;
+  std::vector<Scratch::Keyed>& keyed_;
 };
+
+bool ActiveOrder::operator()(const Slot& a, const Slot& b) const { return sweep->edge_before_edge(a.edge, b.edge); }
+bool ActiveOrder::operator()(const Slot& a, const RayPoint& x) const { return sweep->edge_before_point(a.edge, x.node); }
+bool ActiveOrder::operator()(const Slot& a, const Insertion& x) const { return sweep->edge_before_insertion(a.edge, x); }
 
 }  // namespace
 

@@ -5,6 +5,7 @@
 #include <cspace/minkowski.hpp>
 #include <cspace/visibility_graph.hpp>
 
+#include "detail/cobstacle.hpp"
 #include "detail/rational.hpp"
 #include "detail/region_impl.hpp"
 #include "detail/scene_checks.hpp"
@@ -256,10 +257,10 @@ VisibilityGraph::VisibilityGraph(const Scene& scene_in, const VisibilityOptions&
   m.cspace = options.robot && !options.robot->vertices.empty();
   if (m.cspace) m.robot = *options.robot;
   m.theta = options.theta_degrees;
-  for (const Obstacle& o : m.scene.obstacles) {
-    m.blocked.push_back(m.cspace ? cobstacle(o.shape, m.robot, m.theta) : Region(o.shape));
-  }
-  m.free = free_space(m.scene, m.robot, m.theta);
+  // Each C-obstacle once, at one rotation: the free region and point location share them.
+  detail::CSpace space = detail::build_cspace(m.scene, m.robot, m.theta);
+  m.blocked = std::move(space.blocked);
+  m.free = std::move(space.free);
   m.extract_boundary();
   m.find_edges();
   for (int v : m.graph_node) {
