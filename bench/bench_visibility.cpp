@@ -1,13 +1,17 @@
 // SPDX-License-Identifier: MIT
 // Visibility graph construction (naive, sweep, reduced) and one query, on random disjoint
-// polygons with 250 to 4,000 vertices in all.
+// polygons with 250 to 4,000 vertices in all (the typical family), and on the sweep's worst
+// cases: a comb and a spiral (many long edges cross every ray) and an aligned lattice (many
+// vertices on every ray).
 #include <cspace/visibility_graph.hpp>
 
+#include "cspace/hard_scenes.hpp"
 #include "cspace/random_polygons.hpp"
 
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <string>
 
 namespace {
 
@@ -32,30 +36,46 @@ Scene random_polygons(int vertices) {
   return scene;
 }
 
+enum Family { stars, comb, spiral, lattice };
+const char* const kFamilies[] = {"stars", "comb", "spiral", "lattice"};
+
+Scene family_scene(int family, int vertices) {
+  switch (family) {
+    case comb: return test::comb_scene(vertices);
+    case spiral: return test::spiral_scene(vertices);
+    case lattice: return test::lattice_scene(vertices);
+    default: return random_polygons(vertices);
+  }
+}
+
+// Arguments: family, obstacle vertices, method.
 void BM_Build(benchmark::State& state) {
-  const Scene scene = random_polygons(static_cast<int>(state.range(0)));
-  const auto method = static_cast<VisibilityMethod>(state.range(1));
+  const Scene scene = family_scene(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
+  const auto method = static_cast<VisibilityMethod>(state.range(2));
   std::size_t vertices = 0, edges = 0;
+  double visibility = 0;
   for (auto _ : state) {
     const VisibilityGraph graph(scene, {method, {}, 0.0});
     vertices = graph.vertex_count();
     edges = graph.edge_count();
+    visibility = graph.visibility_seconds() / graph.build_seconds();
     benchmark::DoNotOptimize(edges);
   }
   state.counters["graph_vertices"] = static_cast<double>(vertices);
   state.counters["graph_edges"] = static_cast<double>(edges);
+  state.counters["visibility_share"] = visibility;  // of the build time, the sweeps' share
   const char* names[] = {"naive", "sweep", "reduced"};
-  state.SetLabel(names[state.range(1)]);
-  state.SetComplexityN(state.range(0));
+  state.SetLabel(std::string(kFamilies[state.range(0)]) + " " + names[state.range(2)]);
 }
+constexpr int kSweep = static_cast<int>(VisibilityMethod::sweep);
+constexpr int kReduced = static_cast<int>(VisibilityMethod::reduced);
+constexpr int kNaive = static_cast<int>(VisibilityMethod::naive);
 BENCHMARK(BM_Build)
-    ->ArgsProduct({{250, 500, 1000, 2000, 4000}, {static_cast<int>(VisibilityMethod::sweep)}})
-    ->Unit(benchmark::kMillisecond)->Complexity();
+    ->ArgsProduct({{stars, comb, spiral, lattice}, {250, 500, 1000, 2000, 4000}, {kSweep, kReduced}})
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Build)->ArgsProduct({{comb}, {3200, 8000}, {kSweep}})->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Build)
-    ->ArgsProduct({{250, 500, 1000, 2000, 4000}, {static_cast<int>(VisibilityMethod::reduced)}})
-    ->Unit(benchmark::kMillisecond)->Complexity();
-BENCHMARK(BM_Build)
-    ->ArgsProduct({{250, 500, 1000, 2000}, {static_cast<int>(VisibilityMethod::naive)}})
+    ->ArgsProduct({{stars, comb}, {250, 500, 1000, 2000}, {kNaive}})
     ->Unit(benchmark::kMillisecond)->Iterations(1);
 
 void BM_Query(benchmark::State& state) {

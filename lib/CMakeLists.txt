@@ -7,6 +7,7 @@ find_package(Threads REQUIRED)
 pkg_check_modules(GMPXX REQUIRED IMPORTED_TARGET gmpxx)
 
 add_library(cspace SHARED
+  src/boundary/node.cpp
   src/bug/bug.cpp
   src/core/error.cpp
   src/core/exact.cpp

@@ -5,20 +5,15 @@
 // decide, so every decision is exact; the data is read-only, so sweeps may run in parallel.
 #pragma once
 
+#include "boundary/node.hpp"
 #include "detail/cgal.hpp"
-
-#include <gmpxx.h>
 
 #include <vector>
 
 namespace cspace::detail::vis {
 
 /// A point of the free region's boundary, or a query point.
-struct Node {
-  CPoint exact;
-  mpq_class qx, qy;  // the exact coordinates
-  double x, y;       // nearest doubles
-  double err;        // |exact - double| <= err in each coordinate
+struct Node : ExactNode {
   /// One (prev, next) pair of node ids per time the boundary passes through this point, with
   /// the free region on the left of prev -> this -> next. Empty for points in the interior;
   /// a query point inside an edge (a, b) has the one wedge (a, b).
@@ -95,8 +90,6 @@ class Geometry {
   bool tangent_at(int v, int u) const;
 
  private:
-  static int exact_orientation(const Node& a, const Node& b, const Node& c);
-  static int exact_compare_xy(const Node& a, const Node& b);
 
   const std::vector<Node>& base_;
   const std::vector<Edge>& edges_;

@@ -12,8 +12,6 @@ namespace {
 
 constexpr double kU = 1.1102230246251565e-16;  // unit roundoff, 2^-53
 
-int sign(const mpq_class& q) { return sgn(q); }
-
 }  // namespace
 
 Geometry::Geometry(const std::vector<Node>& base, const std::vector<Edge>& edges, const std::vector<Node>& extra)
@@ -53,11 +51,6 @@ Geometry::Geometry(const std::vector<Node>& base, const std::vector<Edge>& edges
   coordinate_bound_ = 2 * err;
 }
 
-int Geometry::exact_orientation(const Node& a, const Node& b, const Node& c) {
-  const mpq_class exact = (b.qx - a.qx) * (c.qy - a.qy) - (b.qy - a.qy) * (c.qx - a.qx);
-  return sign(exact);
-}
-
 int Geometry::compare_xy(int i, int j) const {
   if (i == j) return 0;
   const XY& a = xy_[static_cast<std::size_t>(i)];
@@ -65,13 +58,6 @@ int Geometry::compare_xy(int i, int j) const {
   if (a.x + coordinate_bound_ < b.x) return -1;
   if (a.x > b.x + coordinate_bound_) return 1;
   return exact_compare_xy(node(i), node(j));
-}
-
-int Geometry::exact_compare_xy(const Node& a, const Node& b) {
-  const int cx = cmp(a.qx, b.qx);
-  if (cx != 0) return cx < 0 ? -1 : 1;
-  const int cy = cmp(a.qy, b.qy);
-  return cy < 0 ? -1 : (cy > 0 ? 1 : 0);
 }
 
 bool Geometry::strictly_between(int p, int v, int q) const {
@@ -190,6 +176,8 @@ struct RayPoint {
 struct Insertion {
   int node, edge;
 };
+inline int edge_of(int e) { return e; }
+inline int edge_of(const Slot& s) { return s.edge; }
 
 // The order of the active edges along the current ray (Lee's sweep keeps them in a balanced
 // search tree, so every event costs O(log n) however many edges cross the ray).
@@ -204,9 +192,10 @@ using ActiveSet = std::pmr::set<Slot, ActiveOrder>;
 
 // Buffers reused from one sweep to the next on the same thread (no allocation per source).
 struct Scratch {
-  std::vector<int> targets, order;
+  std::vector<int> targets, order, small;
   struct Keyed {
-    double key, distance;
+    double key;
+    float distance;  // ties of the key by distance (a float suffices: the exact pass repairs)
     int node;
     bool operator<(const Keyed& o) const { return key < o.key || (key == o.key && distance < o.distance); }
   };
@@ -225,7 +214,7 @@ class ArcSweep {
            const std::vector<int>& targets, Scratch& scratch)
       : g_(g), p_(p), excluded_(excluded), visible_(visible), targets_(targets), half_(scratch.half),
         side_of_p_(scratch.side_of_p), is_active_(scratch.is_active), where_(scratch.where),
-        active_(ActiveOrder{this}, &scratch.pool), order_(scratch.order), keyed_(scratch.keyed) {
+        small_(scratch.small), tree_(ActiveOrder{this}, &scratch.pool), order_(scratch.order), keyed_(scratch.keyed) {
     side_of_p_.assign(g.edges().size(), 2);
     is_active_.assign(g.edges().size(), 0);
     where_.resize(g.edges().size());
@@ -250,7 +239,9 @@ class ArcSweep {
       if (full || h < to_half || (h == to_half && turn(to, {w, 1}) <= 0)) order.push_back(w);
     }
     sort_by_angle(order);
-    active_.clear();
+    small_.clear();
+    tree_.clear();
+    use_tree_ = false;
     std::fill(is_active_.begin(), is_active_.end(), 0);
     // Active at the start: edges whose counter-clockwise span runs across the start ray.
     for (std::size_t i = 0; i < g_.edges().size(); ++i) {
@@ -309,7 +300,7 @@ class ArcSweep {
       const bool first_half = half_[static_cast<std::size_t>(w)] == 0;
       if (first_half && key > 3) key -= 4;
       if (!first_half && key < 1) key += 4;
-      keyed.push_back({key, dx * dx + dy * dy, w});
+      keyed.push_back({key, static_cast<float>(dx * dx + dy * dy), w});
     }
     std::sort(keyed.begin(), keyed.end());
     for (std::size_t i = 0; i < keyed.size(); ++i) order[i] = keyed[i].node;
@@ -343,20 +334,54 @@ class ArcSweep {
     return (sa != 0 ? sa : sb) == p_side(e2);  // s on p's side of t's line
   }
 
+  // The active edges, nearest first. While few edges cross the ray (the usual case) they sit in
+  // a sorted vector, which beats a tree at that size; once more than kSmallActive are active the
+  // sweep moves them into a balanced tree for the rest of the arc, so an event never costs more
+  // than O(log n), however many edges cross every ray (combs, spirals).
+  static constexpr std::size_t kSmallActive = 32;
+
+  void to_tree() {
+    for (int e : small_) where_[static_cast<std::size_t>(e)] = tree_.emplace_hint(tree_.end(), Slot{e});
+    small_.clear();
+    use_tree_ = true;
+  }
   void insert(int e) {
-    where_[static_cast<std::size_t>(e)] = active_.insert(Slot{e}).first;
     is_active_[static_cast<std::size_t>(e)] = 1;
+    if (!use_tree_ && small_.size() >= kSmallActive) to_tree();
+    if (use_tree_) {
+      where_[static_cast<std::size_t>(e)] = tree_.insert(Slot{e}).first;
+      return;
+    }
+    small_.insert(std::lower_bound(small_.begin(), small_.end(), e, [&](int a, int b) { return in_front(a, b); }), e);
   }
   // Inserting an edge that starts at w on the current ray: edges meeting the ray before w come
   // first; only edges through w (starting there in the same event) need the painter's test.
   void insert_at(int e, int w) {
-    const auto it = active_.lower_bound(Insertion{w, e});
-    where_[static_cast<std::size_t>(e)] = active_.emplace_hint(it, Slot{e});
     is_active_[static_cast<std::size_t>(e)] = 1;
+    if (!use_tree_ && small_.size() >= kSmallActive) to_tree();
+    const Insertion key{w, e};
+    if (use_tree_) {
+      where_[static_cast<std::size_t>(e)] = tree_.emplace_hint(tree_.lower_bound(key), Slot{e});
+      return;
+    }
+    small_.insert(std::partition_point(small_.begin(), small_.end(), [&](int f) { return edge_before_insertion(f, key); }), e);
   }
   void erase(int e) {
-    active_.erase(where_[static_cast<std::size_t>(e)]);
     is_active_[static_cast<std::size_t>(e)] = 0;
+    if (use_tree_) tree_.erase(where_[static_cast<std::size_t>(e)]);
+    else small_.erase(std::find(small_.begin(), small_.end(), e));
+  }
+  // `starting` takes the place of `ending` (they meet where the ray is now).
+  void replace(int ending, int starting) {
+    is_active_[static_cast<std::size_t>(ending)] = 0;
+    is_active_[static_cast<std::size_t>(starting)] = 1;
+    if (use_tree_) {
+      const auto slot = where_[static_cast<std::size_t>(ending)];
+      slot->edge = starting;
+      where_[static_cast<std::size_t>(starting)] = slot;
+    } else {
+      *std::find(small_.begin(), small_.end(), ending) = starting;
+    }
   }
 
  public:
@@ -386,14 +411,26 @@ class ArcSweep {
     // Edges meeting the ray up to the previous point were settled when it was seen (they do
     // not block it, and those through it are its wedges' business): start after them, so a ray
     // with many points on it costs O(log n) per point, not the number of edges before them.
-    auto it = after_previous ? active_.lower_bound(RayPoint{previous}) : active_.begin();
-    for (; it != active_.end(); ++it) {
-      const int e = it->edge;
-      const int side_w = g_.side(e, w);
-      if (side_w == 0) continue;                  // passes through w: w's wedges decide
-      if (side_w == p_side(e)) break;             // meets the ray beyond w, as does every later edge
-      return false;                               // crosses the segment before w
+    bool blocked = false;
+    auto scan = [&](auto it, auto end) {
+      for (; it != end; ++it) {
+        const int e = edge_of(*it);
+        const int side_w = g_.side(e, w);
+        if (side_w == 0) continue;                  // passes through w: w's wedges decide
+        if (side_w != p_side(e)) blocked = true;    // crosses the segment before w
+        return;                                     // else it meets the ray beyond w, as do all later
+      }
+    };
+    if (use_tree_) {
+      scan(after_previous ? tree_.lower_bound(RayPoint{previous}) : tree_.begin(), tree_.end());
+    } else {
+      auto first = small_.begin();
+      if (after_previous) {
+        first = std::partition_point(small_.begin(), small_.end(), [&](int f) { return edge_before_point(f, previous); });
+      }
+      scan(first, small_.end());
     }
+    if (blocked) return false;
     if (g_.enters_exterior(w, p_)) return false;
     if (!in_free_directions_ && g_.enters_exterior(p_, w)) return false;
     return !after_previous || !g_.enters_exterior(previous, w);
@@ -418,11 +455,7 @@ class ArcSweep {
       if (o > 0 && !is_active_[static_cast<std::size_t>(e)]) starting = e, ++starts;
     }
     if (ends == 1 && starts == 1) {
-      const auto slot = where_[static_cast<std::size_t>(ending)];
-      slot->edge = starting;
-      where_[static_cast<std::size_t>(starting)] = slot;
-      is_active_[static_cast<std::size_t>(ending)] = 0;
-      is_active_[static_cast<std::size_t>(starting)] = 1;
+      replace(ending, starting);
       return;
     }
     for (std::ptrdiff_t k = 0; k < count; ++k) {
@@ -450,7 +483,9 @@ class ArcSweep {
   std::vector<signed char>& side_of_p_;
   std::vector<char>& is_active_;
   std::vector<ActiveSet::iterator>& where_;
-  ActiveSet active_;
+  std::vector<int>& small_;
+  ActiveSet tree_;
+  bool use_tree_ = false;
   std::vector<int>& order_;
   std::vector<Scratch::Keyed>& keyed_;
 };

@@ -11,8 +11,8 @@
 #include "detail/scene_checks.hpp"
 #include "detail/text.hpp"
 #include "detail/visibility.hpp"
+#include "visibility/search_graph.hpp"
 
-#include <boost/graph/adjacency_list.hpp>
 #include <boost/graph/astar_search.hpp>
 #include <boost/graph/dijkstra_shortest_paths.hpp>
 
@@ -20,7 +20,6 @@
 #include <chrono>
 #include <cmath>
 #include <map>
-#include <mutex>
 #include <thread>
 
 namespace cspace {
@@ -36,18 +35,11 @@ double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
-using Graph = boost::adjacency_list<boost::vecS, boost::vecS, boost::undirectedS, boost::no_property,
-                                    boost::property<boost::edge_weight_t, double>>;
+using Graph = vis::SearchGraph;
 
 vis::Node make_node(const CPoint& p) {
   vis::Node n;
-  n.exact = p;
-  n.qx = CGAL::exact(p.x());
-  n.qy = CGAL::exact(p.y());
-  n.x = detail::nearest_double(n.qx);
-  n.y = detail::nearest_double(n.qy);
-  // The exact value is within half an ulp of the double; the bound allows a whole one.
-  n.err = std::max(std::fabs(n.x), std::fabs(n.y)) * 2.3e-16 + 1e-320;
+  static_cast<detail::ExactNode&>(n) = detail::make_node(p);
   return n;
 }
 
@@ -85,12 +77,17 @@ double exact_distance(const vis::Node& a, const vis::Node& b) {
 // edge weights (doubles far from the origin could overestimate it and lose optimality).
 class EuclideanToGoal : public boost::astar_heuristic<Graph, double> {
  public:
-  EuclideanToGoal(const std::vector<const vis::Node*>& nodes, std::size_t goal) : nodes_(nodes), goal_(goal) {}
-  double operator()(std::size_t v) const { return exact_distance(*nodes_[v], *nodes_[goal_]); }
+  EuclideanToGoal(const std::vector<const vis::Node*>& nodes, const vis::Node& start, const vis::Node& goal)
+      : nodes_(nodes), start_(start), goal_(goal) {}
+  double operator()(std::size_t v) const {
+    const vis::Node& at = v < nodes_.size() ? *nodes_[v] : (v == nodes_.size() ? start_ : goal_);
+    return exact_distance(at, goal_);
+  }
 
  private:
   const std::vector<const vis::Node*>& nodes_;
-  std::size_t goal_;
+  const vis::Node& start_;
+  const vis::Node& goal_;
 };
 
 }  // namespace
@@ -108,12 +105,10 @@ struct VisibilityGraph::Impl {
   std::vector<int> graph_vertex;  // node -> graph vertex, -1 when not in the graph
   std::vector<int> graph_node;    // graph vertex -> node
   std::vector<Point2> vertex_points;  // graph vertex positions
-  // The node of each graph vertex, then of the current query's start and goal.
-  mutable std::vector<const vis::Node*> vertex_nodes;
+  std::vector<const vis::Node*> vertex_nodes;  // the node of each graph vertex
   std::vector<std::pair<std::size_t, std::size_t>> edges;
+  vis::ArcRows rows;              // the edges both ways, with their lengths
   double build_seconds = 0.0, visibility_seconds = 0.0;
-  mutable Graph graph;            // graph vertices, then two slots for start and goal
-  mutable std::mutex query_mutex;
 
   void extract_boundary();
   void find_edges();
@@ -164,39 +159,61 @@ void VisibilityGraph::Impl::find_edges() {
   }
   auto keep = [&](int u, int v) { return !reduced || (g.tangent_at(u, v) && g.tangent_at(v, u)); };
   // Sources are independent and the geometry is read-only: share them out over the cores.
-  // (Small graphs are not worth a thread.)
+  // (Small graphs are not worth a thread.) Each source k lists its neighbours of higher index
+  // in increasing order, so the lists read in order are the sorted edge list.
   const unsigned workers =
       graph_node.size() < 256 ? 1u : std::max(1u, std::min(8u, std::thread::hardware_concurrency()));
-  std::vector<std::vector<std::pair<std::size_t, std::size_t>>> found(workers);
+  std::vector<std::vector<std::uint32_t>> later(graph_node.size());
   std::atomic<std::size_t> next{0};
-  auto work = [&](unsigned worker) {
+  auto work = [&] {
     std::vector<char> visible(static_cast<std::size_t>(n));
-    auto& out = found[worker];
     // Sources are taken from a shared counter, so a slower core simply does fewer.
     for (std::size_t k; (k = next.fetch_add(1)) < graph_node.size();) {
       const int u = graph_node[k];
-      const std::size_t gu = static_cast<std::size_t>(graph_vertex[static_cast<std::size_t>(u)]);
+      auto& out = later[k];
       if (method == VisibilityMethod::naive) {
-        for (int v : graph_node) {
-          if (v > u && visible_naive(g, u, v)) out.emplace_back(gu, graph_vertex[static_cast<std::size_t>(v)]);
+        for (std::size_t j = k + 1; j < graph_node.size(); ++j) {
+          if (visible_naive(g, u, graph_node[j])) out.push_back(static_cast<std::uint32_t>(j));
         }
         continue;
       }
       vis::sweep_visibility(g, u, vis::edges_through(g, u), visible, reduced);
-      for (int v : graph_node) {
-        if (v > u && visible[static_cast<std::size_t>(v)] && keep(u, v)) {
-          out.emplace_back(gu, graph_vertex[static_cast<std::size_t>(v)]);
-        }
+      for (std::size_t j = k + 1; j < graph_node.size(); ++j) {
+        const int v = graph_node[j];
+        if (visible[static_cast<std::size_t>(v)] && keep(u, v)) out.push_back(static_cast<std::uint32_t>(j));
       }
     }
   };
   std::vector<std::thread> threads;
-  for (unsigned w = 1; w < workers; ++w) threads.emplace_back(work, w);
-  work(0);
+  for (unsigned w = 1; w < workers; ++w) threads.emplace_back(work);
+  work();
   for (std::thread& t : threads) t.join();
-  for (const auto& part : found) edges.insert(edges.end(), part.begin(), part.end());
-  std::sort(edges.begin(), edges.end());
   visibility_seconds = seconds_since(t0);
+
+  // The sorted edge list, and compressed rows holding every edge both ways with its length.
+  const std::size_t count = graph_node.size();
+  std::vector<std::size_t> degree(count, 0);
+  std::size_t total = 0;
+  for (std::size_t k = 0; k < count; ++k) {
+    degree[k] += later[k].size();
+    for (std::uint32_t j : later[k]) ++degree[j];
+    total += later[k].size();
+  }
+  edges.reserve(total);
+  rows.offsets.assign(count + 1, 0);
+  for (std::size_t k = 0; k < count; ++k) rows.offsets[k + 1] = rows.offsets[k] + degree[k];
+  rows.arcs.resize(2 * total);
+  std::vector<std::size_t> fill(rows.offsets.begin(), rows.offsets.end() - 1);
+  for (std::size_t k = 0; k < count; ++k) {
+    const vis::Node& a = nodes[static_cast<std::size_t>(graph_node[k])];
+    for (std::uint32_t j : later[k]) {
+      const double w = exact_distance(a, nodes[static_cast<std::size_t>(graph_node[j])]);
+      edges.emplace_back(k, j);
+      rows.arcs[fill[k]++] = {j, w};
+      rows.arcs[fill[j]++] = {static_cast<std::uint32_t>(k), w};
+    }
+    std::vector<std::uint32_t>().swap(later[k]);
+  }
 }
 
 vis::Node VisibilityGraph::Impl::locate(const ExactPoint2& p, const char* what) const {
@@ -262,15 +279,12 @@ VisibilityGraph::VisibilityGraph(const Scene& scene_in, const VisibilityOptions&
   m.blocked = std::move(space.blocked);
   m.free = std::move(space.free);
   m.extract_boundary();
+  if (m.nodes.size() >= std::numeric_limits<std::uint32_t>::max()) throw InvalidArgument("too many vertices for a visibility graph");
   m.find_edges();
   for (int v : m.graph_node) {
     m.vertex_nodes.push_back(&m.nodes[static_cast<std::size_t>(v)]);
     m.vertex_points.push_back(approx(*m.vertex_nodes.back()));
   }
-  const std::size_t n = m.graph_node.size();
-  m.graph = Graph(n + 2);
-  for (const auto& [u, v] : m.edges) boost::add_edge(u, v, exact_distance(*m.vertex_nodes[u], *m.vertex_nodes[v]), m.graph);
-  m.vertex_nodes.resize(n + 2);
   m.build_seconds = seconds_since(t0);
 }
 
@@ -301,27 +315,25 @@ ShortestPath VisibilityGraph::shortest_path(const ExactPoint2& start, const Exac
     return result;
   }
 
-  std::lock_guard<std::mutex> lock(m.query_mutex);
-  const std::size_t s = n, t = n + 1;
-  boost::clear_vertex(s, m.graph);
-  boost::clear_vertex(t, m.graph);
-  std::vector<const vis::Node*>& node_of = m.vertex_nodes;
-  node_of[s] = &extra[0];
-  node_of[t] = &extra[1];
+  // The query's own arcs: from the start to what it sees, and into the goal from what sees it.
+  std::vector<vis::Arc> from_start;
+  std::vector<double> to_goal(n, std::numeric_limits<double>::infinity());
   {
     const vis::Geometry g(m.nodes, m.boundary, extra);
     std::vector<char> visible(static_cast<std::size_t>(g.size()));
     const bool reduced = m.method == VisibilityMethod::reduced;
-    for (const auto& [from, slot] : {std::pair{s_node, s}, std::pair{g_node, t}}) {
+    for (const int from : {s_node, g_node}) {
       vis::sweep_visibility(g, from, vis::edges_through(g, from), visible);
       for (std::size_t k = 0; k < n; ++k) {
         const int v = m.graph_node[k];
         if (!visible[static_cast<std::size_t>(v)] || (reduced && !g.tangent_at(v, from))) continue;
-        boost::add_edge(slot, k, exact_distance(g.node(from), g.node(v)), m.graph);
+        const double w = exact_distance(g.node(from), g.node(v));
+        if (from == s_node) from_start.push_back({static_cast<std::uint32_t>(k), w});
+        else to_goal[k] = w;
         ++result.query_edges;
       }
       if (from == s_node && visible[static_cast<std::size_t>(g_node)]) {
-        boost::add_edge(s, t, exact_distance(g.node(s_node), g.node(g_node)), m.graph);
+        from_start.push_back({static_cast<std::uint32_t>(n + 1), exact_distance(g.node(s_node), g.node(g_node))});
         ++result.query_edges;
       }
     }
@@ -329,10 +341,12 @@ ShortestPath VisibilityGraph::shortest_path(const ExactPoint2& start, const Exac
   result.connect_seconds = seconds_since(t0);
 
   const auto t1 = Clock::now();
+  const Graph graph(m.rows, std::move(from_start), std::move(to_goal));
+  const std::size_t s = graph.start(), t = graph.goal();
   const std::size_t total = n + 2;
   std::vector<std::size_t> predecessor(total);
   std::vector<double> distance(total, std::numeric_limits<double>::infinity());
-  const auto index = boost::get(boost::vertex_index, m.graph);
+  const boost::typed_identity_property_map<std::size_t> index;
   const auto pred_map = boost::make_iterator_property_map(predecessor.begin(), index);
   const auto dist_map = boost::make_iterator_property_map(distance.begin(), index);
   bool reached = false;
@@ -341,15 +355,18 @@ ShortestPath VisibilityGraph::shortest_path(const ExactPoint2& start, const Exac
       StopAtGoal<boost::default_dijkstra_visitor> visitor;
       visitor.goal = t;
       visitor.settled = &result.settled;
-      boost::dijkstra_shortest_paths(m.graph, s, boost::predecessor_map(pred_map).distance_map(dist_map).visitor(visitor));
+      boost::dijkstra_shortest_paths(graph, s,
+                                     boost::predecessor_map(pred_map).distance_map(dist_map).weight_map(vis::ArcWeight())
+                                         .vertex_index_map(index).visitor(visitor));
     } else {
       StopAtGoal<boost::default_astar_visitor> visitor;
       visitor.goal = t;
       visitor.settled = &result.settled;
       std::vector<double> cost(total, std::numeric_limits<double>::infinity());
-      boost::astar_search(m.graph, s, EuclideanToGoal(node_of, t),
-                          boost::predecessor_map(pred_map).distance_map(dist_map).visitor(visitor).rank_map(
-                              boost::make_iterator_property_map(cost.begin(), index)));
+      boost::astar_search(graph, s, EuclideanToGoal(m.vertex_nodes, extra[0], extra[1]),
+                          boost::predecessor_map(pred_map).distance_map(dist_map).weight_map(vis::ArcWeight())
+                              .vertex_index_map(index).visitor(visitor)
+                              .rank_map(boost::make_iterator_property_map(cost.begin(), index)));
     }
   } catch (const Found&) {
     reached = true;
@@ -358,11 +375,15 @@ ShortestPath VisibilityGraph::shortest_path(const ExactPoint2& start, const Exac
   if (!reached) return result;
   result.status = PathStatus::found;
   result.length = distance[t];
+  auto node_of = [&](std::size_t v) -> const vis::Node& {
+    return v < n ? *m.vertex_nodes[v] : extra[v - n];
+  };
   const vis::Node* previous = nullptr;
   for (std::size_t v = t;; v = predecessor[v]) {
     // A start or goal at a vertex reaches it by an edge of length zero: list the point once.
-    if (!previous || node_of[v]->qx != previous->qx || node_of[v]->qy != previous->qy) result.points.push_back(approx(*node_of[v]));
-    previous = node_of[v];
+    const vis::Node& here = node_of(v);
+    if (!previous || here.qx != previous->qx || here.qy != previous->qy) result.points.push_back(approx(here));
+    previous = &here;
     if (v == s) break;
   }
   std::reverse(result.points.begin(), result.points.end());

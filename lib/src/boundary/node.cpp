@@ -1,0 +1,135 @@
+// SPDX-License-Identifier: MIT
+// Exact nodes and the exact stages of the orientation and order predicates.
+#include "boundary/node.hpp"
+#include "detail/rational.hpp"
+
+#include <cmath>
+
+namespace cspace::detail {
+namespace {
+
+// Error-free transformations (Dekker, Knuth; Shewchuk 1997, "Adaptive precision floating-point
+// arithmetic and fast robust geometric predicates"): a + b = x + y and a · b = x + y exactly.
+inline void two_sum(double a, double b, double& x, double& y) {
+  x = a + b;
+  const double bv = x - a, av = x - bv;
+  y = (a - av) + (b - bv);
+}
+inline void two_diff(double a, double b, double& x, double& y) {
+  x = a - b;
+  const double bv = a - x, av = x + bv;
+  y = (a - av) + (bv - b);
+}
+inline void split(double a, double& hi, double& lo) {
+  constexpr double kSplitter = 134217729.0;  // 2^27 + 1
+  const double c = kSplitter * a;
+  hi = c - (c - a);
+  lo = a - hi;
+}
+inline void two_product(double a, double b, double& x, double& y) {
+  x = a * b;
+  double ahi, alo, bhi, blo;
+  split(a, ahi, alo);
+  split(b, bhi, blo);
+  y = alo * blo - (((x - ahi * bhi) - alo * bhi) - ahi * blo);
+}
+
+// Adds b to the nonoverlapping expansion e[0..n) (increasing magnitude), dropping zeros; returns
+// the new length. The sign of an expansion is the sign of its last (largest) component.
+inline int grow(double* e, int n, double b) {
+  double q = b;
+  int m = 0;
+  for (int i = 0; i < n; ++i) {
+    double sum, error;
+    two_sum(q, e[i], sum, error);
+    q = sum;
+    if (error != 0) e[m++] = error;
+  }
+  if (q != 0 || m == 0) e[m++] = q;
+  return m;
+}
+
+int expansion_orientation(const ExactNode& a, const ExactNode& b, const ExactNode& c) {
+  // (bx − ax)(cy − ay) − (by − ay)(cx − ax), each difference as two doubles, each product of
+  // two-term sums as four exact two-term products: up to 16 doubles whose sum is the
+  // determinant. Zero parts are skipped: on axis-aligned or integer data most differences are
+  // exact (no low part) or zero, and collinear triples there are the common exact case.
+  double p[2], q[2], r[2], s[2];
+  two_diff(b.x, a.x, p[1], p[0]);
+  two_diff(c.y, a.y, q[1], q[0]);
+  two_diff(b.y, a.y, r[1], r[0]);
+  two_diff(c.x, a.x, s[1], s[0]);
+  double e[34];
+  int n = 0;
+  auto add_product = [&](double u, double v, bool negate) {
+    if (u == 0 || v == 0) return;
+    double hi, lo;
+    two_product(u, v, hi, lo);
+    if (negate) hi = -hi, lo = -lo;
+    if (lo != 0) n = grow(e, n, lo);
+    n = grow(e, n, hi);
+  };
+  for (int i = 0; i < 2; ++i) {
+    for (int j = 0; j < 2; ++j) {
+      add_product(p[i], q[j], false);
+      add_product(r[i], s[j], true);
+    }
+  }
+  if (n == 0) return 0;
+  const double top = e[n - 1];
+  return top > 0 ? 1 : (top < 0 ? -1 : 0);
+}
+
+int integer_orientation(const ExactNode& a, const ExactNode& b, const ExactNode& c) {
+  // With x = X / D: the determinant times Da² Db Dc (> 0) is
+  // (Xb Da − Xa Db)(Yc Da − Ya Dc) − (Yb Da − Ya Db)(Xc Da − Xa Dc). Buffers per thread, so no
+  // allocation once they have grown.
+  thread_local mpz_class u, v, w, t;
+  mpz_mul(u.get_mpz_t(), b.X.get_mpz_t(), a.D.get_mpz_t());
+  mpz_submul(u.get_mpz_t(), a.X.get_mpz_t(), b.D.get_mpz_t());
+  mpz_mul(v.get_mpz_t(), c.Y.get_mpz_t(), a.D.get_mpz_t());
+  mpz_submul(v.get_mpz_t(), a.Y.get_mpz_t(), c.D.get_mpz_t());
+  mpz_mul(w.get_mpz_t(), u.get_mpz_t(), v.get_mpz_t());
+  mpz_mul(u.get_mpz_t(), b.Y.get_mpz_t(), a.D.get_mpz_t());
+  mpz_submul(u.get_mpz_t(), a.Y.get_mpz_t(), b.D.get_mpz_t());
+  mpz_mul(v.get_mpz_t(), c.X.get_mpz_t(), a.D.get_mpz_t());
+  mpz_submul(v.get_mpz_t(), a.X.get_mpz_t(), c.D.get_mpz_t());
+  mpz_mul(t.get_mpz_t(), u.get_mpz_t(), v.get_mpz_t());
+  return mpz_cmp(w.get_mpz_t(), t.get_mpz_t()) > 0 ? 1 : (mpz_cmp(w.get_mpz_t(), t.get_mpz_t()) < 0 ? -1 : 0);
+}
+
+bool usable_double(double v, const mpq_class& exact) {
+  return (v == 0 || std::fabs(v) >= 1e-100) && exact == v;
+}
+
+}  // namespace
+
+ExactNode make_node(const CPoint& p) {
+  ExactNode n;
+  n.exact = p;
+  n.qx = CGAL::exact(p.x());
+  n.qy = CGAL::exact(p.y());
+  n.x = nearest_double(n.qx);
+  n.y = nearest_double(n.qy);
+  n.doubles_exact = usable_double(n.x, n.qx) && usable_double(n.y, n.qy);
+  // The exact value is within half an ulp of the double; the bound allows a whole one.
+  n.err = n.doubles_exact ? 0.0 : std::max(std::fabs(n.x), std::fabs(n.y)) * 2.3e-16 + 1e-320;
+  mpz_lcm(n.D.get_mpz_t(), n.qx.get_den_mpz_t(), n.qy.get_den_mpz_t());
+  n.X = n.qx.get_num() * (n.D / n.qx.get_den());
+  n.Y = n.qy.get_num() * (n.D / n.qy.get_den());
+  return n;
+}
+
+int exact_orientation(const ExactNode& a, const ExactNode& b, const ExactNode& c) {
+  if (a.doubles_exact && b.doubles_exact && c.doubles_exact) return expansion_orientation(a, b, c);
+  return integer_orientation(a, b, c);
+}
+
+int exact_compare_xy(const ExactNode& a, const ExactNode& b) {
+  const int cx = cmp(a.qx, b.qx);
+  if (cx != 0) return cx < 0 ? -1 : 1;
+  const int cy = cmp(a.qy, b.qy);
+  return cy < 0 ? -1 : (cy > 0 ? 1 : 0);
+}
+
+}  // namespace cspace::detail

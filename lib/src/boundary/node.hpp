@@ -1,0 +1,38 @@
+// SPDX-License-Identifier: MIT
+// Private (boundary module): exact points prepared for fast exact predicates, and the
+// predicates' exact stages.
+#pragma once
+
+#include "detail/cgal.hpp"
+
+#include <gmpxx.h>
+
+namespace cspace::detail {
+
+/// A point with its exact value in three forms, so a predicate takes the cheapest exact route:
+/// the nearest doubles with an error bound (for filters), the doubles alone when they are the
+/// exact value (error-free expansion arithmetic), and integers over a common denominator
+/// (X / D, Y / D, D > 0) for everything else (GMP integer products, no fractions to reduce).
+struct ExactNode {
+  CPoint exact;      ///< the point in CGAL's exact kernel
+  mpq_class qx, qy;  ///< the exact coordinates, reduced fractions
+  mpz_class X, Y, D; ///< the same over one positive denominator
+  double x = 0, y = 0;  ///< nearest doubles
+  double err = 0;       ///< |exact − double| ≤ err in each coordinate
+  /// The doubles are the exact coordinates and large enough (0 or ≥ 1e-100 in magnitude) that
+  /// the error-free products of their differences cannot underflow.
+  bool doubles_exact = false;
+};
+
+/// The node of an exact point.
+ExactNode make_node(const CPoint& p);
+
+/// Sign of the turn a → b → c (+1 left, −1 right, 0 collinear), exactly: error-free double
+/// expansions when all three have doubles_exact, else integer arithmetic. (Callers filter
+/// with doubles first; this is the exact stage.)
+int exact_orientation(const ExactNode& a, const ExactNode& b, const ExactNode& c);
+
+/// Sign of the lexicographic (x, then y) comparison of a and b, exactly.
+int exact_compare_xy(const ExactNode& a, const ExactNode& b);
+
+}  // namespace cspace::detail
