@@ -16,3 +16,7 @@ add_executable(bench_grid bench_grid.cpp)
 target_link_libraries(bench_grid PRIVATE cspace::cspace benchmark::benchmark)
 target_compile_definitions(bench_grid PRIVATE CSPACE_MOVINGAI_DIR="${PROJECT_SOURCE_DIR}/tests/data/movingai")
 cspace_set_warnings(bench_grid)
+
+add_executable(bench_validate bench_validate.cpp)
+target_link_libraries(bench_validate PRIVATE cspace::cspace benchmark::benchmark)
+cspace_set_warnings(bench_validate)

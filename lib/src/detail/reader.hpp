@@ -34,6 +34,12 @@ void check_shape(const std::string& path, std::size_t line, const PolygonWithHol
                  const std::string& name, const std::vector<std::vector<Token>>& vertex_tokens,
                  const Token& fallback);
 
+/// Throws ParseError for `defect` of the polygon `name` at the token of its vertex among
+/// `ring_tokens` (the offending ring's vertex tokens), or at `fallback`.
+[[noreturn]] void fail_at_defect(const std::string& path, std::size_t line, const PolygonDefect& defect,
+                                 const std::string& name, const std::vector<Token>& ring_tokens,
+                                 const Token& fallback);
+
 /// Throws ParseError at `token` when the placement is not in the scene's free region.
 void check_placement_at(const std::string& path, std::size_t line, const Token& token,
                         const Scene& scene, const Placement& placement, const char* what);

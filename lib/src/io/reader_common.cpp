@@ -53,15 +53,18 @@ void check_shape(const std::string& path, std::size_t line, const PolygonWithHol
                  const Token& fallback) {
   const auto defect = find_defect(shape);
   if (!defect) return;
+  const bool known = defect->ring < vertex_tokens.size();
+  fail_at_defect(path, line, *defect, name, known ? vertex_tokens[defect->ring] : std::vector<Token>{}, fallback);
+}
+
+void fail_at_defect(const std::string& path, std::size_t line, const PolygonDefect& defect, const std::string& name,
+                    const std::vector<Token>& ring_tokens, const Token& fallback) {
   // Point at the offending vertex; defects of the whole polygon point at its name.
-  const bool whole = defect->kind == PolygonDefect::Kind::too_few_vertices ||
-                     defect->kind == PolygonDefect::Kind::zero_area;
+  const bool whole = defect.kind == PolygonDefect::Kind::too_few_vertices ||
+                     defect.kind == PolygonDefect::Kind::zero_area;
   const Token* at = &fallback;
-  if (!whole && defect->ring < vertex_tokens.size() &&
-      defect->vertex < vertex_tokens[defect->ring].size()) {
-    at = &vertex_tokens[defect->ring][defect->vertex];
-  }
-  fail_at(path, line, *at, "polygon " + quoted(name) + " " + defect->message);
+  if (!whole && defect.vertex < ring_tokens.size()) at = &ring_tokens[defect.vertex];
+  fail_at(path, line, *at, "polygon " + quoted(name) + " " + defect.message);
 }
 
 void check_placement_at(const std::string& path, std::size_t line, const Token& token,

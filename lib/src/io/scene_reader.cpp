@@ -4,6 +4,7 @@
 
 #include "detail/reader.hpp"
 #include "detail/text.hpp"
+#include "geometry/defects.hpp"
 
 #include <unordered_map>
 
@@ -37,6 +38,7 @@ class SceneParser {
 
   Scene finish(std::size_t last_line) {
     if (statements_ == 0) throw ParseError(path_, last_line, 1, "file has no statements");
+    check_holes();
     // Placements are checked once every obstacle is known, wherever the statements stand.
     if (scene_.start) {
       detail::check_placement_at(path_, start_.line, start_.token, scene_, *scene_.start, "start");
@@ -110,7 +112,7 @@ class SceneParser {
 
   void add_obstacle(std::string name, PolygonWithHoles shape) {
     const Token& name_token = line_->tokens[1];
-    auto [it, inserted] = obstacles_.emplace(name, Named{scene_.obstacles.size(), line_->number});
+    auto [it, inserted] = obstacles_.emplace(name, Named{scene_.obstacles.size(), line_->number, {}});
     if (!inserted) {
       fail(name_token, "duplicate obstacle name " + detail::quoted(name) + "; the first is on line " +
                            std::to_string(it->second.line));
@@ -142,6 +144,8 @@ class SceneParser {
     add_obstacle(std::move(name), PolygonWithHoles{make_rectangle(number(2), number(3), w, h), {}});
   }
 
+  // A hole is checked on its own at its line; how an obstacle's rings sit together is checked
+  // once, when the file is read (one sweep over all its rings, not one per hole line).
   void hole() {
     const std::string name = name_at(1, "hole OBSTACLE x1 y1 x2 y2 ...");
     auto it = obstacles_.find(name);
@@ -149,13 +153,27 @@ class SceneParser {
       fail(line_->tokens[1], "hole for unknown obstacle " + detail::quoted(name) +
                                  " (a hole follows the obstacle it belongs to)");
     }
-    PolygonWithHoles shape = scene_.obstacles[it->second.index].shape;
-    shape.holes.push_back(detail::parse_vertices(path_, *line_, 2, "'hole'"));
-    std::vector<std::vector<Token>> tokens(shape.holes.size() + 1);
-    tokens.back() = vertex_tokens(2);
-    detail::check_shape(path_, line_->number, shape, name, tokens, line_->tokens[1]);
-    scene_.obstacles[it->second.index].shape = std::move(shape);
+    Named& named = it->second;
+    PolygonWithHoles& shape = scene_.obstacles[named.index].shape;
+    Polygon ring = detail::parse_vertices(path_, *line_, 2, "'hole'");
+    const std::vector<Token> tokens = vertex_tokens(2);
+    if (auto defect = detail::ring_defect(ring, shape.holes.size() + 1)) {
+      detail::fail_at_defect(path_, line_->number, *defect, name, tokens, line_->tokens[1]);
+    }
+    shape.holes.push_back(std::move(ring));
+    named.hole_lines.push_back({line_->number, tokens, line_->tokens[1]});
     ++statements_;
+  }
+
+  // How each obstacle's holes sit in it, reported at the offending hole's vertex.
+  void check_holes() const {
+    for (const Obstacle& o : scene_.obstacles) {  // in file order
+      if (o.shape.holes.empty()) continue;
+      const auto defect = detail::rings_defect(o.shape);
+      if (!defect) continue;
+      const HoleLine& at = obstacles_.at(o.name).hole_lines[defect->ring - 1];
+      detail::fail_at_defect(path_, at.line, *defect, o.name, at.tokens, at.name);
+    }
   }
 
   void enclosure() {
@@ -193,9 +211,15 @@ class SceneParser {
   Scene scene_;
   std::size_t statements_ = 0;
   Seen bounds_, robot_, start_, goal_;
+  struct HoleLine {
+    std::size_t line;
+    std::vector<Token> tokens;  // of its vertices
+    Token name;
+  };
   struct Named {
     std::size_t index;  // into scene_.obstacles
     std::size_t line;   // where it was defined
+    std::vector<HoleLine> hole_lines;
   };
   std::unordered_map<std::string, Named> obstacles_;
 };
