@@ -171,6 +171,20 @@ cspace_app_test(hard.fine_grid_around --exit 0 --stdout "cost: 16.6569"
 cspace_app_test(hard.fine_convert --exit 0 --stdout "rect B 1000000000.000004 2000000000 0.000003 0.000004"
   -- ${CONVERT} ${FINE} --to scene)
 
+# Names with every XML escaping hazard and non-ASCII UTF-8: every app's SVG stays well-formed,
+# and the names come back unchanged.
+set(NAMES ${HARD}/names.scene)
+cspace_app_test(names.convert --exit 0 --xml names.svg --stdout "rect 障害物 5 5 2 2" --stdout "rect 's' 5 1 1 1"
+  -- ${CONVERT} ${NAMES} --svg names.svg --to scene)
+cspace_app_test(names.overlap --exit 0 --xml names.svg --stdout "ロボット"
+  -- ${OVERLAP} ${NAMES} --svg names.svg)
+cspace_app_test(names.visgraph --exit 0 --xml names.svg --stdout "length:"
+  -- ${VISGRAPH} ${NAMES} --robot ${NAMES} --svg names.svg --show-graph)
+cspace_app_test(names.bug --exit 0 --xml names.svg --stdout "reached the goal"
+  -- ${BUG} ${NAMES} --svg names.svg)
+cspace_app_test(names.grid --exit 0 --xml names.svg --stdout "cost:"
+  -- ${GRID} plan ${NAMES} --cell 0.5 --start 0 0 --goal 39 19 --svg names.svg)
+
 # Every app on every bad input file.
 add_test(NAME app.bad_inputs
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check-bad-inputs.sh ${BAD} $<TARGET_FILE_DIR:cspace-convert>

@@ -76,5 +76,46 @@ TEST(Scene, ExtentAndPoses) {
   EXPECT_EQ(s.find_obstacle("B"), nullptr);
 }
 
+TEST(Scene, ReadersAndValidateRefuseTheSameNamesWithTheSameWords) {
+  // (name, what is wrong with it): control bytes, bytes that are not UTF-8, overlong and
+  // surrogate encodings, Unicode spaces; good non-ASCII names pass both.
+  const std::pair<std::string, std::string> bad[] = {
+      {"bad\x01name", "has a control or space character at byte 4"},
+      {"del\x7f", "has a control or space character at byte 4"},
+      {"caf\xe9", "is not valid UTF-8 at byte 4"},
+      {"over\xc0\xaf", "is not valid UTF-8 at byte 5"},
+      {"sur\xed\xa0\x80", "is not valid UTF-8 at byte 4"},
+      {"cut\xe6\x97", "is not valid UTF-8 at byte 4"},
+      {"c1\xc2\x85", "has a control or space character at byte 3"},
+      {"nbsp\xc2\xa0x", "has a control or space character at byte 5"},
+  };
+  for (const auto& [name, problem] : bad) {
+    std::string from_reader;
+    try {
+      parse_scene("rect " + name + " 0 0 1 1\n", "n.scene");
+    } catch (const ParseError& e) {
+      from_reader = e.message();
+      EXPECT_EQ(e.column(), 6u) << name;
+    }
+    EXPECT_NE(from_reader.find(problem), std::string::npos) << name << ": " << from_reader;
+    Scene s;
+    s.obstacles.push_back({name, {make_rectangle(Decimal(0), Decimal(0), Decimal(1), Decimal(1)), {}}});
+    std::string from_validate;
+    try {
+      validate(s);
+    } catch (const InvalidArgument& e) {
+      from_validate = e.what();
+    }
+    EXPECT_EQ(from_validate, from_reader) << name;
+    // The robot's name takes the same rules.
+    EXPECT_THROW(parse_scene("robot " + name + "\n"), ParseError) << name;
+  }
+  for (const char* good : {"Hindernis-\xc3\xa4", "\xe9\x9a\x9c\xe5\xae\xb3", "\xf0\x9f\x9a\xa7", "a&b<c>"}) {
+    const Scene s = parse_scene(std::string("rect ") + good + " 0 0 1 1\n");
+    EXPECT_EQ(s.obstacles[0].name, good);
+    EXPECT_NO_THROW(validate(s));
+  }
+}
+
 }  // namespace
 }  // namespace cspace

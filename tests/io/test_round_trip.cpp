@@ -70,5 +70,32 @@ TEST(RoundTrip, RandomScenesWithRandomDecimals) {
   }
 }
 
+TEST(RoundTrip, AtTheEdgeOfTheCoordinateRange) {
+  // Coordinates of ±1e100 and rectangles spanning the whole range (width 2e100) read, write and
+  // read back equal in every format that holds them; a rectangle whose corner would pass 1e100
+  // is refused at its width, so no writer can put out a file its reader refuses.
+  const Scene scene = parse_scene(
+      "bounds -1e100 -1e100 1e100 1e100\n"
+      "rect wide -1e100 0 2e100 1\n"
+      "rect tall 5 -1e100 1 2e100\n"
+      "obstacle tiny 1e-900 1e-900 2e-900 1e-900 1e-900 3e-900\n"
+      "obstacle edge 1e100 -1e100 9.999999999999999999e99 -1e100 1e100 -9e99\n"
+      "start -1e100 -1e100\n"
+      "goal 1e100 1e100\n");
+  expect_round_trip(scene, SceneFormat::scene);
+  expect_round_trip(parse_wkt(format_wkt(scene)), SceneFormat::wkt);
+  expect_round_trip(parse_poly(format_poly(scene)), SceneFormat::poly);
+  EXPECT_EQ(parse_wkt(format_wkt(scene)).obstacles[0].shape, scene.obstacles[0].shape);
+  EXPECT_EQ(parse_poly(format_poly(scene)).enclosures[0].vertices[2], scene.bounds->max);
+  try {
+    parse_scene("rect R 9e99 0 9e99 1\n", "r.scene");
+    ADD_FAILURE() << "accepted a corner at 1.8e100";
+  } catch (const ParseError& e) {
+    EXPECT_EQ(e.column(), 15u);  // the width
+    EXPECT_EQ(e.message(), "rectangle 'R' reaches x = 1.8e100, beyond the coordinate range ±1e100");
+  }
+  EXPECT_THROW(parse_scene("rect R 0 0 2.0000001e100 1\n"), ParseError);
+}
+
 }  // namespace
 }  // namespace cspace

@@ -72,7 +72,7 @@ TEST(Svg, EveryItemKindLandsInItsLayerAndTextIsEscaped) {
   const std::string svg = canvas.str();
   EXPECT_TRUE(well_formed(svg)) << svg;
   EXPECT_NE(svg.find("<title>Q&lt;A&gt;</title>"), std::string::npos);
-  EXPECT_NE(svg.find("a &amp; b &lt; &quot;c&quot; &apos;d&apos;?"), std::string::npos);
+  EXPECT_NE(svg.find("a &amp; b &lt; &quot;c&quot; &apos;d&apos;\xEF\xBF\xBD"), std::string::npos);  // U+FFFD for the control byte
   // Layers are painted in their fixed order whatever the order of the calls.
   const std::regex order("cobstacles[\\s\\S]*overlaps[\\s\\S]*graph-edges[\\s\\S]*paths[\\s\\S]*robots");
   EXPECT_TRUE(std::regex_search(svg, order));

@@ -27,13 +27,8 @@ const Obstacle* Scene::find_obstacle(std::string_view name) const {
 namespace {
 
 void check_name(const std::string& name, const char* what) {
-  const bool bad = name.empty() || std::any_of(name.begin(), name.end(), [](char c) {
-    return c == '#' || static_cast<unsigned char>(c) <= ' ';
-  });
-  if (bad) {
-    throw InvalidArgument(std::string(what) + " name " + detail::quoted(name) +
-                          " must be non-empty without whitespace or '#'");
-  }
+  const std::string problem = detail::name_problem(name);
+  if (!problem.empty()) throw InvalidArgument(std::string(what) + " name " + detail::quoted(name) + " " + problem);
 }
 
 }  // namespace

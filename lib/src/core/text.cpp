@@ -24,4 +24,39 @@ std::string quoted(std::string_view text) {
   return out;
 }
 
+CodePoint decode_utf8(std::string_view text, std::size_t i) {
+  const auto byte = [&](std::size_t k) { return static_cast<unsigned char>(text[k]); };
+  const unsigned char b0 = byte(i);
+  if (b0 < 0x80) return {b0, 1};
+  std::size_t length = 0;
+  char32_t value = 0, minimum = 0;
+  if ((b0 & 0xE0) == 0xC0) length = 2, value = b0 & 0x1F, minimum = 0x80;
+  else if ((b0 & 0xF0) == 0xE0) length = 3, value = b0 & 0x0F, minimum = 0x800;
+  else if ((b0 & 0xF8) == 0xF0) length = 4, value = b0 & 0x07, minimum = 0x10000;
+  else return {};
+  if (i + length > text.size()) return {};
+  for (std::size_t k = 1; k < length; ++k) {
+    if ((byte(i + k) & 0xC0) != 0x80) return {};
+    value = (value << 6) | (byte(i + k) & 0x3F);
+  }
+  if (value < minimum || value > 0x10FFFF || (value >= 0xD800 && value <= 0xDFFF)) return {};
+  return {value, length};
+}
+
+std::string name_problem(std::string_view name) {
+  if (name.empty()) return "must not be empty";
+  for (std::size_t i = 0; i < name.size();) {
+    const CodePoint c = decode_utf8(name, i);
+    const std::string at = " at byte " + std::to_string(i + 1);
+    if (c.length == 0) return "is not valid UTF-8" + at;
+    if (c.value <= 0x20 || c.value == 0x7F || (c.value >= 0x80 && c.value <= 0x9F) || c.value == 0x85 ||
+        c.value == 0xA0 || c.value == 0x2028 || c.value == 0x2029) {
+      return c.value == ' ' || c.value == '\t' ? "must not contain whitespace" : "has a control or space character" + at;
+    }
+    if (c.value == '#') return "must not contain '#' (it starts a comment)";
+    i += c.length;
+  }
+  return {};
+}
+
 }  // namespace cspace::detail

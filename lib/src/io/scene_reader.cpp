@@ -6,6 +6,7 @@
 #include "detail/text.hpp"
 #include "geometry/defects.hpp"
 
+#include <tuple>
 #include <unordered_map>
 
 namespace cspace {
@@ -87,6 +88,12 @@ class SceneParser {
     return std::string(line_->tokens[i].text);
   }
 
+  // The checks validate(Scene) makes, at the name's token.
+  void check_name(const Token& token, const char* what) const {
+    const std::string problem = detail::name_problem(token.text);
+    if (!problem.empty()) fail(token, std::string(what) + " name " + detail::quoted(token.text) + " " + problem);
+  }
+
   std::vector<Token> vertex_tokens(std::size_t first) const {
     std::vector<Token> tokens;
     for (std::size_t i = first; i + 1 < line_->tokens.size(); i += 2) {
@@ -123,16 +130,21 @@ class SceneParser {
 
   void obstacle() {
     std::string name = name_at(1, "obstacle NAME x1 y1 x2 y2 ...");
+    check_name(line_->tokens[1], "obstacle");
     PolygonWithHoles shape{detail::parse_vertices(path_, *line_, 2, "'obstacle'"), {}};
     detail::check_shape(path_, line_->number, shape, name, {vertex_tokens(2)}, line_->tokens[1]);
     add_obstacle(std::move(name), std::move(shape));
   }
 
+  // A rectangle's corners are coordinates like any other and must lie within ±1e100; its width
+  // and height may be up to twice that (from −1e100 to 1e100), so every rectangle the writer
+  // puts out reads back.
   void rect() {
     expect_arguments(5, "NAME x y w h");
     std::string name(line_->tokens[1].text);
-    const Decimal w = number(4);
-    const Decimal h = number(5);
+    check_name(line_->tokens[1], "obstacle");
+    const Decimal x = number(2), y = number(3);
+    const Decimal w = extent(4), h = extent(5);
     if (w.sign() <= 0) {
       fail(line_->tokens[4], "rectangle " + detail::quoted(name) + ": width must be positive, got " +
                                  w.to_string());
@@ -141,7 +153,26 @@ class SceneParser {
       fail(line_->tokens[5], "rectangle " + detail::quoted(name) + ": height must be positive, got " +
                                  h.to_string());
     }
-    add_obstacle(std::move(name), PolygonWithHoles{make_rectangle(number(2), number(3), w, h), {}});
+    for (const auto& [corner, token, axis] : {std::tuple{x + w, 4, "x"}, std::tuple{y + h, 5, "y"}}) {
+      if (!within_coordinate_range(corner)) {
+        fail(line_->tokens[static_cast<std::size_t>(token)],
+             "rectangle " + detail::quoted(name) + " reaches " + axis + " = " + corner.to_string() +
+                 ", beyond the coordinate range ±1e100");
+      }
+    }
+    add_obstacle(std::move(name), PolygonWithHoles{make_rectangle(x, y, w, h), {}});
+  }
+
+  // A rectangle's width or height: a decimal up to 2e100.
+  Decimal extent(std::size_t i) const {
+    const Token& token = line_->tokens[i];
+    try {
+      const Decimal d = Decimal::parse(token.text);
+      if (within_coordinate_range(d * Decimal::parse("0.5"))) return d;
+      fail(token, detail::quoted(token.text) + " is too large: a rectangle spans at most 2e100");
+    } catch (const InvalidArgument& e) {
+      fail(token, e.what());
+    }
   }
 
   // A hole is checked on its own at its line; how an obstacle's rings sit together is checked
@@ -186,6 +217,7 @@ class SceneParser {
 
   void robot() {
     std::string name = name_at(1, "robot NAME [x1 y1 x2 y2 ...]");
+    check_name(line_->tokens[1], "robot");
     once(robot_);
     Robot r{std::move(name), detail::parse_vertices(path_, *line_, 2, "'robot'")};
     if (!r.is_point()) {

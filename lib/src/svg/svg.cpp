@@ -3,6 +3,8 @@
 #include <cspace/error.hpp>
 #include <cspace/svg.hpp>
 
+#include "detail/text.hpp"
+
 #include <Eigen/Geometry>
 
 #include <algorithm>
@@ -17,21 +19,30 @@ constexpr const char* kLayerIds[kLayers] = {"bounds", "cobstacles", "obstacles",
                                             "overlaps", "graph-edges", "paths",
                                             "robots", "markers", "labels"};
 
+// Text as XML character data: the five special characters escaped, and whatever XML 1.0 cannot
+// hold even escaped (control characters, bytes that are not UTF-8, U+FFFE/U+FFFF) replaced by
+// U+FFFD, so every document is well-formed whatever names and paths it shows.
 std::string escape(std::string_view text) {
   std::string out;
   out.reserve(text.size());
-  for (char c : text) {
-    switch (c) {
+  for (std::size_t i = 0; i < text.size();) {
+    const detail::CodePoint c = detail::decode_utf8(text, i);
+    const bool allowed = c.length > 0 && (c.value >= 0x20 || c.value == '\t' || c.value == '\n' || c.value == '\r') &&
+                         c.value != 0xFFFE && c.value != 0xFFFF;
+    if (!allowed) {
+      out += "\xEF\xBF\xBD";  // U+FFFD
+      i += c.length > 0 ? c.length : 1;
+      continue;
+    }
+    switch (c.value) {
       case '&': out += "&amp;"; break;
       case '<': out += "&lt;"; break;
       case '>': out += "&gt;"; break;
       case '"': out += "&quot;"; break;
       case '\'': out += "&apos;"; break;
-      default:
-        // XML 1.0 forbids most control characters even when escaped.
-        if (static_cast<unsigned char>(c) >= 0x20 || c == '\t' || c == '\n') out += c;
-        else out += '?';
+      default: out.append(text.substr(i, c.length));
     }
+    i += c.length;
   }
   return out;
 }
