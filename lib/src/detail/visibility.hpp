@@ -50,7 +50,7 @@ class Geometry {
     const double d = (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
     if (d > orientation_bound_) return 1;
     if (d < -orientation_bound_) return -1;
-    return exact_orientation(node(i), node(j), node(k));
+    return exact_orientation_of(i, j, k, a, b, c);
   }
   /// The nearest doubles of a node's coordinates (a compact copy, for cache-friendly filters).
   struct XY {
@@ -67,7 +67,8 @@ class Geometry {
     if (d < -orientation_bound_) return -1;
     const Edge& edge = edges_[static_cast<std::size_t>(e)];
     if (k == edge.a || k == edge.b) return 0;
-    return exact_orientation(node(edge.a), node(edge.b), node(k));
+    return exact_orientation_of(edge.a, edge.b, k, xy_[static_cast<std::size_t>(edge.a)],
+                                xy_[static_cast<std::size_t>(edge.b)], c);
   }
   /// A boundary edge at a vertex, with its other endpoint.
   struct Incidence {
@@ -90,6 +91,10 @@ class Geometry {
   bool tangent_at(int v, int u) const;
 
  private:
+  // The exact stage. Three points on one vertical or horizontal line (the common exact case on
+  // grid-like maps) are settled by comparing their coordinates exactly, without arithmetic.
+  // (Out of line, so the filters above stay small enough to inline.)
+  int exact_orientation_of(int i, int j, int k, const XY& a, const XY& b, const XY& c) const;
 
   const std::vector<Node>& base_;
   const std::vector<Edge>& edges_;
@@ -118,9 +123,11 @@ bool visible_naive(const Geometry& g, int p, int q);
 /// O(n log n). `excluded[e]` marks the boundary edges that pass through p (they are accounted
 /// for by p's wedges). `visible` must have g.size() entries. Only the free directions at p are
 /// swept; with `tangent_only` at a convex corner, only directions along which the line is
-/// tangent to that corner (others are left not visible).
+/// tangent to that corner (others are left not visible). With `wanted`, only the nodes it marks
+/// are decided (and those a wanted node behind them on the same ray depends on); the others are
+/// left not visible.
 void sweep_visibility(const Geometry& g, int p, const std::vector<char>& excluded, std::vector<char>& visible,
-                      bool tangent_only = false);
+                      bool tangent_only = false, const std::vector<char>* wanted = nullptr);
 
 /// The edges to exclude for a source at node p: edges with an endpoint at p's position or
 /// containing p.

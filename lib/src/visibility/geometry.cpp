@@ -4,7 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <memory_resource>
+#include <memory>
 #include <set>
 
 namespace cspace::detail::vis {
@@ -49,6 +49,16 @@ Geometry::Geometry(const std::vector<Node>& base, const std::vector<Edge>& edges
   const double d = 2 * m + e;
   orientation_bound_ = 2 * (4 * e * d + 8 * kU * d * d);  // twice, for safety
   coordinate_bound_ = 2 * err;
+}
+
+int Geometry::exact_orientation_of(int i, int j, int k, const XY& a, const XY& b, const XY& c) const {
+  const Node& na = node(i);
+  const Node& nb = node(j);
+  const Node& nc = node(k);
+  const bool doubles = na.doubles_exact && nb.doubles_exact && nc.doubles_exact;
+  if (a.x == b.x && b.x == c.x && (doubles || (na.qx == nb.qx && nb.qx == nc.qx))) return 0;
+  if (a.y == b.y && b.y == c.y && (doubles || (na.qy == nb.qy && nb.qy == nc.qy))) return 0;
+  return exact_orientation(na, nb, nc);
 }
 
 int Geometry::compare_xy(int i, int j) const {
@@ -188,7 +198,54 @@ struct ActiveOrder {
   bool operator()(const Slot& a, const RayPoint& x) const;
   bool operator()(const Slot& a, const Insertion& x) const;
 };
-using ActiveSet = std::pmr::set<Slot, ActiveOrder>;
+// Tree nodes come from a free list kept per thread: the sweep inserts and erases millions of
+// them, and a general-purpose allocator (even a pool resource) costs more than the tree itself.
+class NodeFreeList {
+ public:
+  void* get(std::size_t bytes) {
+    if (slot_ == 0) slot_ = std::max(bytes, sizeof(void*));
+    if (bytes > slot_) return ::operator new(bytes);
+    if (free_.empty()) {
+      blocks_.emplace_back(new char[kBlock * slot_]);
+      for (std::size_t i = 0; i < kBlock; ++i) free_.push_back(blocks_.back().get() + i * slot_);
+    }
+    void* p = free_.back();
+    free_.pop_back();
+    return p;
+  }
+  void put(void* p, std::size_t bytes) {
+    if (bytes > slot_) ::operator delete(p);
+    else free_.push_back(p);
+  }
+
+ private:
+  static constexpr std::size_t kBlock = 1024;
+  std::size_t slot_ = 0;
+  std::vector<void*> free_;
+  std::vector<std::unique_ptr<char[]>> blocks_;
+};
+
+template <class T>
+struct NodeAllocator {
+  using value_type = T;
+  NodeFreeList* list;
+  explicit NodeAllocator(NodeFreeList* l) : list(l) {}
+  template <class U>
+  NodeAllocator(const NodeAllocator<U>& o) : list(o.list) {}  // NOLINT(google-explicit-constructor): rebinding
+  T* allocate(std::size_t n) {
+    return static_cast<T*>(n == 1 ? list->get(sizeof(T)) : ::operator new(n * sizeof(T)));
+  }
+  void deallocate(T* p, std::size_t n) {
+    if (n == 1) list->put(p, sizeof(T));
+    else ::operator delete(p);
+  }
+  template <class U>
+  bool operator==(const NodeAllocator<U>& o) const { return list == o.list; }
+  template <class U>
+  bool operator!=(const NodeAllocator<U>& o) const { return list != o.list; }
+};
+
+using ActiveSet = std::set<Slot, ActiveOrder, NodeAllocator<Slot>>;
 
 // Buffers reused from one sweep to the next on the same thread (no allocation per source).
 struct Scratch {
@@ -203,7 +260,8 @@ struct Scratch {
   std::vector<char> half, is_active;
   std::vector<signed char> side_of_p;
   std::vector<ActiveSet::iterator> where;  // per edge, its slot while active
-  std::pmr::unsynchronized_pool_resource pool;  // tree nodes, reused from sweep to sweep
+  NodeFreeList nodes;  // tree nodes, reused from sweep to sweep
+  std::vector<std::pair<double, int>> crossing;  // edges across the start ray, by distance
 };
 
 // One sweep over the closed arc from `from` counter-clockwise to `to` (the whole circle when
@@ -211,10 +269,10 @@ struct Scratch {
 class ArcSweep {
  public:
   ArcSweep(const Geometry& g, int p, const std::vector<char>& excluded, std::vector<char>& visible,
-           const std::vector<int>& targets, Scratch& scratch)
-      : g_(g), p_(p), excluded_(excluded), visible_(visible), targets_(targets), half_(scratch.half),
+           const std::vector<int>& targets, const std::vector<char>* wanted, Scratch& scratch)
+      : g_(g), p_(p), excluded_(excluded), visible_(visible), targets_(targets), wanted_(wanted), half_(scratch.half),
         side_of_p_(scratch.side_of_p), is_active_(scratch.is_active), where_(scratch.where),
-        small_(scratch.small), tree_(ActiveOrder{this}, &scratch.pool), order_(scratch.order), keyed_(scratch.keyed) {
+        small_(scratch.small), tree_(ActiveOrder{this}, NodeAllocator<Slot>(&scratch.nodes)), crossing_(scratch.crossing), order_(scratch.order), keyed_(scratch.keyed) {
     side_of_p_.assign(g.edges().size(), 2);
     is_active_.assign(g.edges().size(), 0);
     where_.resize(g.edges().size());
@@ -244,19 +302,46 @@ class ArcSweep {
     use_tree_ = false;
     std::fill(is_active_.begin(), is_active_.end(), 0);
     // Active at the start: edges whose counter-clockwise span runs across the start ray.
+    crossing_.clear();
+    const Geometry::XY& o = g_.xy(p_);
+    const Geometry::XY& r = g_.xy(from_.node);
+    const double rx = from_.sign * (r.x - o.x), ry = from_.sign * (r.y - o.y);
     for (std::size_t i = 0; i < g_.edges().size(); ++i) {
       if (excluded_[i]) continue;
       const Edge& e = g_.edges()[i];
       // Both ends in one half: the edge cannot cross the start ray (most edges, no arithmetic).
       if (half_[static_cast<std::size_t>(e.a)] == half_[static_cast<std::size_t>(e.b)]) continue;
-      const int o = g_.orientation(p_, e.a, e.b);
-      if (o == 0) continue;  // radial: never crosses a ray
-      const int cw = o > 0 ? e.a : e.b, ccw = o > 0 ? e.b : e.a;
-      if (half_[static_cast<std::size_t>(cw)] == 1 && half_[static_cast<std::size_t>(ccw)] == 0) insert(static_cast<int>(i));
+      const int turn = g_.orientation(p_, e.a, e.b);
+      if (turn == 0) continue;  // radial: never crosses a ray
+      const int cw = turn > 0 ? e.a : e.b, ccw = turn > 0 ? e.b : e.a;
+      if (half_[static_cast<std::size_t>(cw)] == 1 && half_[static_cast<std::size_t>(ccw)] == 0) {
+        // Where the edge meets the ray p + t r, in doubles: only a guess at the order.
+        const Geometry::XY& a = g_.xy(e.a);
+        const Geometry::XY& b = g_.xy(e.b);
+        const double ex = b.x - a.x, ey = b.y - a.y;
+        const double t = ((a.x - o.x) * ey - (a.y - o.y) * ex) / (rx * ey - ry * ex);
+        crossing_.emplace_back(std::isfinite(t) ? t : 0.0, static_cast<int>(i));
+      }
+    }
+    // Inserted nearest first, each hinted at the end: where the guess is right (almost always)
+    // an insertion costs one exact comparison, and where it is wrong the tree still puts the
+    // edge in its exact place, so the order is exact either way.
+    std::sort(crossing_.begin(), crossing_.end());
+    if (crossing_.size() > kSmallActive) use_tree_ = true;
+    for (const auto& [t, e] : crossing_) {
+      is_active_[static_cast<std::size_t>(e)] = 1;
+      if (use_tree_) where_[static_cast<std::size_t>(e)] = tree_.emplace_hint(tree_.end(), Slot{e});
+      else insert_small(e);
     }
     int previous = -1;
-    for (int w : order) {
-      decide(w, previous);
+    for (std::size_t i = 0; i < order.size(); ++i) {
+      const int w = order[i];
+      // A target nobody asked about is still decided when the next one lies beyond it on the
+      // same ray (that one's answer starts from it).
+      const bool needed = !wanted_ || (*wanted_)[static_cast<std::size_t>(w)] ||
+                          (i + 1 < order.size() && g_.strictly_between(p_, w, order[i + 1]));
+      if (needed) decide(w, previous);
+      else visible_[static_cast<std::size_t>(w)] = 0;
       advance_past(w);
       previous = w;
     }
@@ -345,13 +430,7 @@ class ArcSweep {
     small_.clear();
     use_tree_ = true;
   }
-  void insert(int e) {
-    is_active_[static_cast<std::size_t>(e)] = 1;
-    if (!use_tree_ && small_.size() >= kSmallActive) to_tree();
-    if (use_tree_) {
-      where_[static_cast<std::size_t>(e)] = tree_.insert(Slot{e}).first;
-      return;
-    }
+  void insert_small(int e) {
     small_.insert(std::lower_bound(small_.begin(), small_.end(), e, [&](int a, int b) { return in_front(a, b); }), e);
   }
   // Inserting an edge that starts at w on the current ray: edges meeting the ray before w come
@@ -431,7 +510,7 @@ class ArcSweep {
       scan(first, small_.end());
     }
     if (blocked) return false;
-    if (g_.enters_exterior(w, p_)) return false;
+    if (exterior_toward_p(w)) return false;
     if (!in_free_directions_ && g_.enters_exterior(p_, w)) return false;
     return !after_previous || !g_.enters_exterior(previous, w);
   }
@@ -439,6 +518,31 @@ class ArcSweep {
   // The ray moves past w: edges ending at w leave, then edges starting at w enter. Only edges
   // with w as an endpoint pass through w, so when one edge ends and one starts there (a chain
   // of the boundary going on), the new edge takes the old one's place in the order.
+  // orientation(p, w, x) for the current target w: each is computed once per event and shared
+  // by the wedge test at w and the event handling.
+  int turn_at(int w, int x) {
+    if (turn_of_ != w) turn_of_ = w, turn_count_ = 0;
+    for (int i = 0; i < turn_count_; ++i) {
+      if (turn_cache_[i].other == x) return turn_cache_[i].sign;
+    }
+    const int o = g_.orientation(p_, w, x);
+    if (turn_count_ < kTurnCache) turn_cache_[turn_count_++] = {x, o};
+    return o;
+  }
+  // enters_exterior(w, p) from those turns: orientation(w, prev, p) = orientation(p, w, prev)
+  // and orientation(w, p, next) = −orientation(p, w, next).
+  bool exterior_toward_p(int w) {
+    const Node& node = g_.node(w);
+    for (std::size_t i = 0; i < node.wedges.size(); ++i) {
+      const auto [prev, next] = node.wedges[i];
+      const int ab = node.turns.size() == node.wedges.size() ? node.turns[i] : g_.orientation(w, prev, next);
+      const int ad = turn_at(w, prev), db = -turn_at(w, next);
+      const bool inside = ab > 0 ? (ad > 0 && db > 0) : ab < 0 ? (ad > 0 || db > 0) : ad > 0;
+      if (inside) return true;
+    }
+    return false;
+  }
+
   void advance_past(int w) {
     const Geometry::Incidence* begin = g_.incident_begin(w);
     const Geometry::Incidence* end = g_.incident_end(w);
@@ -449,7 +553,7 @@ class ArcSweep {
     for (std::ptrdiff_t k = 0; k < count; ++k) {
       const int e = begin[k].edge;
       if (excluded_[static_cast<std::size_t>(e)]) continue;
-      const int o = g_.orientation(p_, w, begin[k].other);
+      const int o = turn_at(w, begin[k].other);
       if (cached) turns[k] = o;
       if (o < 0 && is_active_[static_cast<std::size_t>(e)]) ending = e, ++ends;
       if (o > 0 && !is_active_[static_cast<std::size_t>(e)]) starting = e, ++starts;
@@ -464,6 +568,23 @@ class ArcSweep {
       const int o = cached ? turns[k] : g_.orientation(p_, w, begin[k].other);
       if (o < 0 && is_active_[static_cast<std::size_t>(e)]) erase(e);
     }
+    if (starts == 2 && use_tree_) {
+      // Two edges begin here (an obstacle's corner nearest p): one search places both.
+      int pair[2], found = 0;
+      for (std::ptrdiff_t k = 0; k < count && found < 2; ++k) {
+        const int e = begin[k].edge;
+        if (excluded_[static_cast<std::size_t>(e)]) continue;
+        const int o = cached ? turns[k] : g_.orientation(p_, w, begin[k].other);
+        if (o > 0 && !is_active_[static_cast<std::size_t>(e)]) pair[found++] = e;
+      }
+      if (!in_front(pair[0], pair[1])) std::swap(pair[0], pair[1]);
+      const auto at = tree_.lower_bound(Insertion{w, pair[0]});
+      const auto first = tree_.emplace_hint(at, Slot{pair[0]});
+      where_[static_cast<std::size_t>(pair[0])] = first;
+      where_[static_cast<std::size_t>(pair[1])] = tree_.emplace_hint(std::next(first), Slot{pair[1]});
+      is_active_[static_cast<std::size_t>(pair[0])] = is_active_[static_cast<std::size_t>(pair[1])] = 1;
+      return;
+    }
     for (std::ptrdiff_t k = 0; k < count; ++k) {
       const int e = begin[k].edge;
       if (excluded_[static_cast<std::size_t>(e)]) continue;
@@ -477,6 +598,13 @@ class ArcSweep {
   const std::vector<char>& excluded_;
   std::vector<char>& visible_;
   const std::vector<int>& targets_;
+  const std::vector<char>* wanted_;
+  static constexpr int kTurnCache = 8;
+  struct Turn {
+    int other, sign;
+  };
+  Turn turn_cache_[kTurnCache];
+  int turn_count_ = 0, turn_of_ = -1;
   Direction from_{0, 1};
   bool in_free_directions_ = false;
   std::vector<char>& half_;
@@ -485,6 +613,7 @@ class ArcSweep {
   std::vector<ActiveSet::iterator>& where_;
   std::vector<int>& small_;
   ActiveSet tree_;
+  std::vector<std::pair<double, int>>& crossing_;
   bool use_tree_ = false;
   std::vector<int>& order_;
   std::vector<Scratch::Keyed>& keyed_;
@@ -497,7 +626,7 @@ bool ActiveOrder::operator()(const Slot& a, const Insertion& x) const { return s
 }  // namespace
 
 void sweep_visibility(const Geometry& g, int p, const std::vector<char>& excluded, std::vector<char>& visible,
-                      bool tangent_only) {
+                      bool tangent_only, const std::vector<char>* wanted) {
   const int n = g.size();
   thread_local Scratch scratch;
   std::vector<int>& targets = scratch.targets;
@@ -513,7 +642,7 @@ void sweep_visibility(const Geometry& g, int p, const std::vector<char>& exclude
     targets.push_back(w);
   }
   if (targets.empty()) return;
-  ArcSweep sweep(g, p, excluded, visible, targets, scratch);
+  ArcSweep sweep(g, p, excluded, visible, targets, wanted, scratch);
   const Node& source = g.node(p);
   if (source.wedges.size() != 1) {
     // Inside the region, or where the boundary passes more than once: every direction.

@@ -24,11 +24,13 @@ struct Arc {
   double weight;
 };
 
-/// Undirected edges stored both ways in compressed sparse rows.
+/// Undirected edges stored both ways: row v holds v's neighbours in increasing order and the
+/// lengths of those edges (each row written by the sweep from v, so rows need no transposing).
 struct ArcRows {
-  std::vector<std::size_t> offsets{0};  ///< arcs of vertex v: [offsets[v], offsets[v + 1])
-  std::vector<Arc> arcs;
-  std::size_t vertices() const { return offsets.size() - 1; }
+  std::vector<std::vector<std::uint32_t>> targets;
+  std::vector<std::vector<double>> weights;
+  std::size_t arc_count = 0;
+  std::size_t vertices() const { return targets.size(); }
 };
 
 /// The graph one query searches: the shared rows (vertices 0..n-1), the start n and the goal
@@ -78,12 +80,11 @@ class SearchGraph {
   std::size_t degree(std::size_t v) const {
     if (v == start()) return from_start_.size();
     if (v == goal()) return 0;
-    return rows_->offsets[v + 1] - rows_->offsets[v] + (std::isfinite(to_goal_[v]) ? 1 : 0);
+    return rows_->targets[v].size() + (std::isfinite(to_goal_[v]) ? 1 : 0);
   }
   edge_descriptor arc(std::size_t v, std::size_t i) const {
     if (v == start()) return {v, from_start_[i].target, from_start_[i].weight};
-    const std::size_t first = rows_->offsets[v], count = rows_->offsets[v + 1] - first;
-    if (i < count) return {v, rows_->arcs[first + i].target, rows_->arcs[first + i].weight};
+    if (i < rows_->targets[v].size()) return {v, rows_->targets[v][i], rows_->weights[v][i]};
     return {v, goal(), to_goal_[v]};
   }
 

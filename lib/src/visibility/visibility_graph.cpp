@@ -20,6 +20,7 @@
 #include <chrono>
 #include <cmath>
 #include <map>
+#include <mutex>
 #include <thread>
 
 namespace cspace {
@@ -106,8 +107,11 @@ struct VisibilityGraph::Impl {
   std::vector<int> graph_node;    // graph vertex -> node
   std::vector<Point2> vertex_points;  // graph vertex positions
   std::vector<const vis::Node*> vertex_nodes;  // the node of each graph vertex
-  std::vector<std::pair<std::size_t, std::size_t>> edges;
   vis::ArcRows rows;              // the edges both ways, with their lengths
+  // The sorted edge list of the public API, made from the rows on first use (a graph of
+  // millions of edges need not hold it twice).
+  mutable std::vector<std::pair<std::size_t, std::size_t>> edges;
+  mutable std::once_flag edges_made;
   double build_seconds = 0.0, visibility_seconds = 0.0;
 
   void extract_boundary();
@@ -159,61 +163,53 @@ void VisibilityGraph::Impl::find_edges() {
   }
   auto keep = [&](int u, int v) { return !reduced || (g.tangent_at(u, v) && g.tangent_at(v, u)); };
   // Sources are independent and the geometry is read-only: share them out over the cores.
-  // (Small graphs are not worth a thread.) Each source k lists its neighbours of higher index
-  // in increasing order, so the lists read in order are the sorted edge list.
-  const unsigned workers =
-      graph_node.size() < 256 ? 1u : std::max(1u, std::min(8u, std::thread::hardware_concurrency()));
-  std::vector<std::vector<std::uint32_t>> later(graph_node.size());
+  // (Small graphs are not worth a thread.) Each sweep writes its source's whole row of the
+  // graph, neighbours in increasing order with their lengths, so the rows need no transposing
+  // afterwards (the naive oracle tests each pair once and mirrors).
+  const std::size_t count = graph_node.size();
+  const unsigned workers = count < 256 ? 1u : std::max(1u, std::min(8u, std::thread::hardware_concurrency()));
+  rows.targets.assign(count, {});
+  rows.weights.assign(count, {});
   std::atomic<std::size_t> next{0};
   auto work = [&] {
     std::vector<char> visible(static_cast<std::size_t>(n));
     // Sources are taken from a shared counter, so a slower core simply does fewer.
-    for (std::size_t k; (k = next.fetch_add(1)) < graph_node.size();) {
+    for (std::size_t k; (k = next.fetch_add(1)) < count;) {
       const int u = graph_node[k];
-      auto& out = later[k];
+      std::vector<std::uint32_t>& out = rows.targets[k];
       if (method == VisibilityMethod::naive) {
-        for (std::size_t j = k + 1; j < graph_node.size(); ++j) {
+        for (std::size_t j = k + 1; j < count; ++j) {
           if (visible_naive(g, u, graph_node[j])) out.push_back(static_cast<std::uint32_t>(j));
         }
         continue;
       }
       vis::sweep_visibility(g, u, vis::edges_through(g, u), visible, reduced);
-      for (std::size_t j = k + 1; j < graph_node.size(); ++j) {
+      for (std::size_t j = 0; j < count; ++j) {
         const int v = graph_node[j];
-        if (visible[static_cast<std::size_t>(v)] && keep(u, v)) out.push_back(static_cast<std::uint32_t>(j));
+        if (j != k && visible[static_cast<std::size_t>(v)] && keep(u, v)) out.push_back(static_cast<std::uint32_t>(j));
       }
+      std::vector<double>& lengths = rows.weights[k];
+      lengths.reserve(out.size());
+      for (std::uint32_t j : out) lengths.push_back(exact_distance(nodes[static_cast<std::size_t>(u)], nodes[static_cast<std::size_t>(graph_node[j])]));
     }
   };
   std::vector<std::thread> threads;
   for (unsigned w = 1; w < workers; ++w) threads.emplace_back(work);
   work();
   for (std::thread& t : threads) t.join();
-  visibility_seconds = seconds_since(t0);
-
-  // The sorted edge list, and compressed rows holding every edge both ways with its length.
-  const std::size_t count = graph_node.size();
-  std::vector<std::size_t> degree(count, 0);
-  std::size_t total = 0;
-  for (std::size_t k = 0; k < count; ++k) {
-    degree[k] += later[k].size();
-    for (std::uint32_t j : later[k]) ++degree[j];
-    total += later[k].size();
-  }
-  edges.reserve(total);
-  rows.offsets.assign(count + 1, 0);
-  for (std::size_t k = 0; k < count; ++k) rows.offsets[k + 1] = rows.offsets[k] + degree[k];
-  rows.arcs.resize(2 * total);
-  std::vector<std::size_t> fill(rows.offsets.begin(), rows.offsets.end() - 1);
-  for (std::size_t k = 0; k < count; ++k) {
-    const vis::Node& a = nodes[static_cast<std::size_t>(graph_node[k])];
-    for (std::uint32_t j : later[k]) {
-      const double w = exact_distance(a, nodes[static_cast<std::size_t>(graph_node[j])]);
-      edges.emplace_back(k, j);
-      rows.arcs[fill[k]++] = {j, w};
-      rows.arcs[fill[j]++] = {static_cast<std::uint32_t>(k), w};
+  if (method == VisibilityMethod::naive) {
+    std::vector<std::vector<std::uint32_t>> lower(count);
+    for (std::size_t k = 0; k < count; ++k) {
+      for (std::uint32_t j : rows.targets[k]) lower[j].push_back(static_cast<std::uint32_t>(k));
     }
-    std::vector<std::uint32_t>().swap(later[k]);
+    for (std::size_t k = 0; k < count; ++k) {
+      std::vector<std::uint32_t>& row = rows.targets[k];
+      row.insert(row.begin(), lower[k].begin(), lower[k].end());  // lower ones come in order
+      for (std::uint32_t j : row) rows.weights[k].push_back(exact_distance(nodes[static_cast<std::size_t>(graph_node[k])], nodes[static_cast<std::size_t>(graph_node[j])]));
+    }
   }
+  for (const auto& row : rows.targets) rows.arc_count += row.size();
+  visibility_seconds = seconds_since(t0);
 }
 
 vis::Node VisibilityGraph::Impl::locate(const ExactPoint2& p, const char* what) const {
@@ -293,9 +289,20 @@ VisibilityGraph::VisibilityGraph(VisibilityGraph&&) noexcept = default;
 VisibilityGraph& VisibilityGraph::operator=(VisibilityGraph&&) noexcept = default;
 
 std::size_t VisibilityGraph::vertex_count() const { return impl_->graph_node.size(); }
-std::size_t VisibilityGraph::edge_count() const { return impl_->edges.size(); }
+std::size_t VisibilityGraph::edge_count() const { return impl_->rows.arc_count / 2; }
 const std::vector<Point2>& VisibilityGraph::vertices() const { return impl_->vertex_points; }
-const std::vector<std::pair<std::size_t, std::size_t>>& VisibilityGraph::edges() const { return impl_->edges; }
+const std::vector<std::pair<std::size_t, std::size_t>>& VisibilityGraph::edges() const {
+  const Impl& m = *impl_;
+  std::call_once(m.edges_made, [&] {
+    m.edges.reserve(m.rows.arc_count / 2);
+    for (std::size_t k = 0; k < m.rows.targets.size(); ++k) {
+      for (std::uint32_t j : m.rows.targets[k]) {
+        if (j > k) m.edges.emplace_back(k, j);
+      }
+    }
+  });
+  return m.edges;
+}
 const Region& VisibilityGraph::free_region() const { return impl_->free; }
 double VisibilityGraph::build_seconds() const { return impl_->build_seconds; }
 double VisibilityGraph::visibility_seconds() const { return impl_->visibility_seconds; }
