@@ -6,7 +6,9 @@ find_package(PkgConfig REQUIRED)
 find_package(Threads REQUIRED)
 pkg_check_modules(GMPXX REQUIRED IMPORTED_TARGET gmpxx)
 
-add_library(cspace SHARED
+# The sources compile once into an object library: the shared library is made of it, and the
+# tests of private modules (tests/internal/) link the same objects directly.
+add_library(cspace_objects OBJECT
   src/boundary/node.cpp
   src/bug/bug.cpp
   src/core/error.cpp
@@ -37,6 +39,24 @@ add_library(cspace SHARED
   src/svg/svg.cpp
   src/svg/draw_scene.cpp
 )
+set_target_properties(cspace_objects PROPERTIES
+  POSITION_INDEPENDENT_CODE ON
+  CXX_VISIBILITY_PRESET hidden
+  VISIBILITY_INLINES_HIDDEN ON)
+target_compile_features(cspace_objects PUBLIC cxx_std_17)
+target_include_directories(cspace_objects
+  PUBLIC
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+    $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>
+    ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(cspace_objects
+  PUBLIC Eigen3::Eigen CGAL::CGAL Boost::headers PkgConfig::GMPXX Threads::Threads)
+# The objects define the exported symbols (CSPACE_EXPORT means "export", not "import").
+target_compile_definitions(cspace_objects PRIVATE cspace_EXPORTS
+  CSPACE_VERSION_STRING="${PROJECT_VERSION}")
+cspace_set_warnings(cspace_objects)
+
+add_library(cspace SHARED $<TARGET_OBJECTS:cspace_objects>)
 add_library(cspace::cspace ALIAS cspace)
 
 include(GenerateExportHeader)
@@ -55,14 +75,10 @@ target_include_directories(cspace
   PUBLIC
     $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
     $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>
-    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
-  PRIVATE
-    ${CMAKE_CURRENT_SOURCE_DIR}/src)
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(cspace
   PUBLIC Eigen3::Eigen
   PRIVATE CGAL::CGAL Boost::headers PkgConfig::GMPXX Threads::Threads)
-target_compile_definitions(cspace PRIVATE CSPACE_VERSION_STRING="${PROJECT_VERSION}")
-cspace_set_warnings(cspace)
 
 install(TARGETS cspace EXPORT cspaceTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}

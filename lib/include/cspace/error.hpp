@@ -10,8 +10,8 @@
 
 namespace cspace {
 
-/// Base of every exception cspace throws on bad input. Broken internal contracts are
-/// CSPACE_ASSERT failures instead, never an Error.
+/// Base of every exception cspace throws on bad input. Broken internal contracts throw
+/// InternalError instead, never an Error.
 class CSPACE_EXPORT Error : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
@@ -47,6 +47,14 @@ class CSPACE_EXPORT ParseError : public Error {
   std::size_t line_;
   std::size_t column_;
   std::string message_;
+};
+
+/// A broken internal invariant: a bug in cspace, never a property of the input (which gets an
+/// Error) nor an expected outcome (which is a status). The message names the check that failed
+/// and where. Apps report it as an internal error with exit status 3.
+class CSPACE_EXPORT InternalError : public std::logic_error {
+ public:
+  using std::logic_error::logic_error;
 };
 
 }  // namespace cspace
