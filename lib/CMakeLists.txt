@@ -9,6 +9,7 @@ pkg_check_modules(GMPXX REQUIRED IMPORTED_TARGET gmpxx)
 # The sources compile once into an object library: the shared library is made of it, and the
 # tests of private modules (tests/internal/) link the same objects directly.
 add_library(cspace_objects OBJECT
+  src/boundary/boundary.cpp
   src/boundary/node.cpp
   src/bug/bug.cpp
   src/core/error.cpp

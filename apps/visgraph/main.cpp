@@ -127,6 +127,8 @@ int main(int argc, char** argv) {
     const ShortestPath dijkstra = graph.shortest_path(start, goal, SearchAlgorithm::dijkstra);
     const ShortestPath astar = graph.shortest_path(start, goal, SearchAlgorithm::astar);
     const ShortestPath& path = search_text == "dijkstra" ? dijkstra : astar;
+    // A start or goal the user gave in an obstacle or beyond the bounds is bad input here.
+    if (path.status != PathStatus::found && path.status != PathStatus::no_path) throw Error(path.reason);
     const Robot drawn = options.robot ? robot : Robot{"point", {}};
 
     std::ostringstream out;
@@ -138,8 +140,8 @@ int main(int argc, char** argv) {
       j["robot"] = {{"name", drawn.name}, {"point", drawn.is_point()}, {"theta_degrees", theta}};
       j["graph"] = {{"vertices", graph.vertex_count()}, {"edges", graph.edge_count()},
                     {"build_seconds", graph.build_seconds()}, {"visibility_seconds", graph.visibility_seconds()}};
-      j["status"] = path.status == PathStatus::found ? "found" : "no_path";
-      j["length"] = path.length;
+      j["status"] = to_string(path.status);
+      j["length"] = path.status == PathStatus::found ? nlohmann::json(path.length) : nlohmann::json(nullptr);
       j["path"] = nlohmann::json::array();
       for (const Point2& p : path.points) j["path"].push_back({p.x(), p.y()});
       j["settled"] = {{"dijkstra", dijkstra.settled}, {"astar", astar.settled}};

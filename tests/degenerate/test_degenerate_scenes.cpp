@@ -82,7 +82,9 @@ TEST_P(Degenerate, VisibilityGraphsAgree) {
       // Consecutive path points are distinct (a start at a vertex is not listed twice).
       for (std::size_t i = 1; i < d.points.size(); ++i) EXPECT_NE(d.points[i], d.points[i - 1]) << i;
     }
-    if (!robot) EXPECT_EQ(found, GetParam().reachable);
+    if (!robot) {
+      EXPECT_EQ(found, GetParam().reachable);
+    }
   }
 }
 
@@ -102,7 +104,9 @@ TEST_P(Degenerate, BugReachesExactlyWhenAPathExists) {
         // Bug 1 goes once round every obstacle it meets (obstacles meeting at a vertex are one).
         double perimeters = 0;
         for (double p : r.perimeters) perimeters += p;
-        if (alg == BugAlgorithm::bug1) EXPECT_GE(r.length, perimeters - 1e-9) << what;
+        if (alg == BugAlgorithm::bug1) {
+          EXPECT_GE(r.length, perimeters - 1e-9) << what;
+        }
         EXPECT_EQ(r.trace.back(), s.goal->position.approx()) << what;
       }
     }
@@ -110,8 +114,8 @@ TEST_P(Degenerate, BugReachesExactlyWhenAPathExists) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenes, Degenerate, ::testing::ValuesIn(kCases),
-                         [](const auto& info) {
-                           std::string n = info.param.name;
+                         [](const auto& param_info) {
+                           std::string n = param_info.param.name;
                            for (char& ch : n) ch = ch == '-' ? '_' : ch;
                            return n;
                          });

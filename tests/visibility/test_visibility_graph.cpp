@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <thread>
 
 namespace cspace {
 namespace {
@@ -83,22 +84,32 @@ TEST(VisibilityGraph, GoalInsideAClosedRingIsUnreachable) {
   }
 }
 
-TEST(VisibilityGraph, PointsOutsideTheFreeRegionAreNamedErrors) {
-  const Scene s = parse_scene("bounds 0 0 10 10\nrect A 4 4 2 2\n");
+TEST(VisibilityGraph, PointsOutsideTheFreeRegionAreStatusesThatNameWhy) {
+  const Scene s = parse_scene("bounds 0 0 10 10\nrect A 4 4 2 2\nrect B 7 7 1 1\n");
   const VisibilityGraph g(s);
-  try {
-    g.shortest_path(pt("5", "5"), pt("1", "1"));
-    FAIL();
-  } catch (const InvalidArgument& e) {
-    EXPECT_EQ(std::string(e.what()), "start (5, 5) is inside obstacle 'A'");
+  const ShortestPath in_a = g.shortest_path(pt("5", "5"), pt("1", "1"));
+  EXPECT_EQ(in_a.status, PathStatus::start_blocked);
+  EXPECT_EQ(in_a.reason, "start (5, 5) is inside obstacle 'A'");
+  EXPECT_EQ(in_a.obstacle, std::optional<std::size_t>(0));
+  EXPECT_TRUE(in_a.points.empty());
+  const ShortestPath in_b = g.shortest_path(pt("1", "1"), pt("7.5", "7.5"));
+  EXPECT_EQ(in_b.status, PathStatus::goal_blocked);
+  EXPECT_EQ(in_b.obstacle, std::optional<std::size_t>(1));
+  const ShortestPath beyond = g.shortest_path(pt("1", "1"), pt("11", "1"));
+  EXPECT_EQ(beyond.status, PathStatus::goal_outside);
+  EXPECT_NE(beyond.reason.find("goal (11, 1) is outside the free region"), std::string::npos) << beyond.reason;
+  EXPECT_FALSE(beyond.obstacle.has_value());
+  EXPECT_EQ(g.shortest_path(pt("-1", "5"), pt("1", "1")).status, PathStatus::start_outside);
+  // Both bad: the start is reported.
+  EXPECT_EQ(g.shortest_path(pt("5", "5"), pt("11", "1")).status, PathStatus::start_blocked);
+  EXPECT_EQ(g.shortest_path(pt("4", "5"), pt("10", "10")).status, PathStatus::found);  // boundary points are fine
+  // The names of the statuses are the vocabulary of every app's JSON, and read back.
+  for (PathStatus st : {PathStatus::found, PathStatus::no_path, PathStatus::start_blocked, PathStatus::goal_blocked,
+                        PathStatus::start_outside, PathStatus::goal_outside, PathStatus::limit_reached}) {
+    EXPECT_EQ(path_status_from_string(to_string(st)), st) << to_string(st);
   }
-  try {
-    g.shortest_path(pt("1", "1"), pt("11", "1"));
-    FAIL();
-  } catch (const InvalidArgument& e) {
-    EXPECT_NE(std::string(e.what()).find("goal (11, 1) is outside the free region"), std::string::npos);
-  }
-  EXPECT_NO_THROW(g.shortest_path(pt("4", "5"), pt("10", "10")));  // boundary points are fine
+  EXPECT_EQ(std::string(to_string(PathStatus::start_blocked)), "start_blocked");
+  EXPECT_FALSE(path_status_from_string("reached").has_value());
 }
 
 TEST(VisibilityGraph, CSpaceModePlansForTheRobotsReferencePoint) {
@@ -119,12 +130,9 @@ TEST(VisibilityGraph, CSpaceModePlansForTheRobotsReferencePoint) {
   const ShortestPath around = cg.shortest_path(below, above);
   ASSERT_EQ(around.status, PathStatus::found);
   EXPECT_NEAR(around.length, 6.5 + 2 * std::sqrt(2.65 * 2.65 + 0.75 * 0.75), 1e-12);
-  try {
-    cg.shortest_path(pt("1.6", "5"), gap.goal->position);  // the box would overlap 'left'
-    FAIL();
-  } catch (const InvalidArgument& e) {
-    EXPECT_NE(std::string(e.what()).find("inside the C-obstacle of 'left'"), std::string::npos) << e.what();
-  }
+  const ShortestPath overlapping = cg.shortest_path(pt("1.6", "5"), gap.goal->position);  // the box would overlap 'left'
+  EXPECT_EQ(overlapping.status, PathStatus::start_blocked);
+  EXPECT_NE(overlapping.reason.find("inside the C-obstacle of 'left'"), std::string::npos) << overlapping.reason;
 }
 
 // Random scenes with degeneracies: polygons on a coarse grid (collinear vertex runs), grids of
@@ -234,6 +242,48 @@ TEST(VisibilityGraph, ReducedAndFullGraphsGiveTheSameShortestPaths) {
     }
   }
   EXPECT_GT(found, 200);
+}
+
+TEST(VisibilityGraph, ThreadsBuildTheSameGraphAndQueriesRunConcurrently) {
+  // 300 random stars: enough vertices (> 256) for the build to use its worker threads.
+  std::mt19937_64 rng(5);
+  Scene s;
+  s.bounds = ExactBox2{pt("0", "0"), pt("60", "60")};
+  for (int i = 0; i < 36; ++i) {
+    s.obstacles.push_back({"S" + std::to_string(i), {test::random_star(rng, 5 + 10 * (i % 6), 5 + 10 * (i / 6), 9, 1.5, 4.0), {}}});
+  }
+  VisibilityOptions one;
+  one.threads = 1;
+  VisibilityOptions many;
+  many.threads = 4;
+  const VisibilityGraph serial(s, one), parallel(s, many);
+  ASSERT_GT(serial.vertex_count(), 256u);
+  EXPECT_EQ(serial.edges(), parallel.edges());
+  // Queries from two threads at once on one graph give what they give one after another.
+  std::vector<std::pair<ExactPoint2, ExactPoint2>> queries;
+  std::uniform_int_distribution<int> coordinate(1, 599);
+  while (queries.size() < 40) {
+    const ExactPoint2 a{Decimal(coordinate(rng)) * Decimal::parse("0.1"), Decimal(coordinate(rng)) * Decimal::parse("0.1")};
+    const ExactPoint2 b{Decimal(coordinate(rng)) * Decimal::parse("0.1"), Decimal(coordinate(rng)) * Decimal::parse("0.1")};
+    queries.emplace_back(a, b);
+  }
+  std::vector<ShortestPath> expected;
+  for (const auto& [a, b] : queries) expected.push_back(parallel.shortest_path(a, b));
+  std::vector<ShortestPath> got(queries.size());
+  auto run = [&](std::size_t first) {
+    for (std::size_t i = first; i < queries.size(); i += 2) got[i] = parallel.shortest_path(queries[i].first, queries[i].second);
+  };
+  std::thread other(run, 1);
+  run(0);
+  other.join();
+  int found = 0;
+  for (std::size_t i = 0; i < queries.size(); ++i) {
+    EXPECT_EQ(got[i].status, expected[i].status) << i;
+    EXPECT_EQ(got[i].length, expected[i].length) << i;
+    EXPECT_EQ(got[i].points, expected[i].points) << i;
+    found += got[i].status == PathStatus::found;
+  }
+  EXPECT_GT(found, 10);  // not only blocked starts
 }
 
 }  // namespace

@@ -11,6 +11,7 @@
 #include <cstddef>
 #include <memory>
 #include <optional>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -30,6 +31,9 @@ struct VisibilityOptions {
   /// `theta_degrees` (free_space()); nothing (or a robot without vertices) plans for a point.
   std::optional<Polygon> robot;
   double theta_degrees = 0.0;  ///< robot heading, degrees
+  /// Threads that sweep sources while building: 0 = one per core, 1 = none (the caller's
+  /// thread does all the work). Graphs of fewer than 256 vertices always use one.
+  unsigned threads = 0;
 };
 
 /// Shortest-path search on the graph (Boost.Graph).
@@ -40,7 +44,11 @@ enum class SearchAlgorithm {
 
 /// A shortest path and what it cost to find.
 struct ShortestPath {
-  PathStatus status = PathStatus::no_path;  ///< found or not
+  /// found; no_path; start_blocked / goal_blocked (in an obstacle's interior, or its
+  /// C-obstacle's); start_outside / goal_outside (beyond the bounds or enclosures).
+  PathStatus status = PathStatus::no_path;
+  std::string reason;                       ///< why not found, e.g. "start (3.5, 4) is inside obstacle 'A'"
+  std::optional<std::size_t> obstacle;      ///< for a blocked start or goal: the obstacle's index in the scene
   double length = 0.0;                      ///< Euclidean length (0 when not found)
   std::vector<Point2> points;               ///< start, the graph vertices passed, goal
   std::size_t settled = 0;                  ///< vertices the search settled (examined)
@@ -57,10 +65,12 @@ struct ShortestPath {
 /// enclosures). All decisions are exact. A scene without bounds or enclosures is bounded by
 /// its obstacles', start's and goal's bounding box grown by 1 unit on every side (shortest
 /// paths never need more). Queries join start and goal at query time, so one graph serves many
-/// queries; a query is not safe to run concurrently with another on the same graph.
+/// queries. Thread safety: a built graph is immutable; shortest_path() may run on any number of
+/// threads at once on one graph (each query keeps its start's and goal's arcs to itself).
 class CSPACE_EXPORT VisibilityGraph {
  public:
-  /// Builds the graph. InvalidArgument for an invalid scene or robot.
+  /// Builds the graph. InvalidArgument for an invalid scene or robot. An exception in a worker
+  /// thread stops the others and is rethrown here.
   explicit VisibilityGraph(const Scene& scene, const VisibilityOptions& options = {});
   ~VisibilityGraph();
   VisibilityGraph(VisibilityGraph&&) noexcept;
@@ -83,9 +93,10 @@ class CSPACE_EXPORT VisibilityGraph {
   double visibility_seconds() const;
 
   /// The shortest path from `start` to `goal` in the closed free region. Each point is joined
-  /// to the vertices it sees by one rotational sweep, O(n log n). InvalidArgument, naming the
-  /// point, when a point lies outside the free region (in an obstacle's interior, in a
-  /// C-obstacle, or outside the bounds or enclosures); points on the boundary are accepted.
+  /// to the vertices it sees by one rotational sweep, O(n log n). A point outside the free
+  /// region gives status start_blocked / goal_blocked (in an obstacle's interior or a
+  /// C-obstacle, naming it) or start_outside / goal_outside (beyond the bounds or enclosures);
+  /// points on the boundary are accepted.
   ShortestPath shortest_path(const ExactPoint2& start, const ExactPoint2& goal,
                              SearchAlgorithm search = SearchAlgorithm::astar) const;
 

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // Exact visibility predicates, the naive O(n) test and Lee's rotational sweep.
-#include "detail/visibility.hpp"
+#include "visibility/geometry.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -90,21 +90,6 @@ bool Geometry::enters_exterior(int v, int toward) const {
     if (inside) return true;
   }
   return false;
-}
-
-void compute_turns(std::vector<Node>& nodes) {
-  std::vector<std::vector<signed char>> turns(nodes.size());
-  {
-    const std::vector<Node> none;
-    const std::vector<Edge> no_edges;
-    const Geometry g(nodes, no_edges, none);
-    for (std::size_t v = 0; v < nodes.size(); ++v) {
-      for (const auto& [prev, next] : nodes[v].wedges) {
-        turns[v].push_back(static_cast<signed char>(g.orientation(static_cast<int>(v), prev, next)));
-      }
-    }
-  }
-  for (std::size_t v = 0; v < nodes.size(); ++v) nodes[v].turns = std::move(turns[v]);
 }
 
 bool Geometry::is_convex_corner(int v) const {

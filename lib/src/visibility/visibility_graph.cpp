@@ -10,17 +10,19 @@
 #include "detail/region_impl.hpp"
 #include "detail/scene_checks.hpp"
 #include "detail/text.hpp"
-#include "detail/visibility.hpp"
+#include "visibility/geometry.hpp"
 #include "visibility/search_graph.hpp"
 
 #include <boost/graph/astar_search.hpp>
 #include <boost/graph/dijkstra_shortest_paths.hpp>
 
 #include <atomic>
+#include <exception>
 #include <chrono>
 #include <cmath>
 #include <map>
 #include <mutex>
+#include <system_error>
 #include <thread>
 
 namespace cspace {
@@ -101,8 +103,8 @@ struct VisibilityGraph::Impl {
   VisibilityMethod method = VisibilityMethod::sweep;
   Region free;
   std::vector<Region> blocked;    // per obstacle: the obstacle, or its C-obstacle
-  std::vector<vis::Node> nodes;   // boundary vertices of `free`
-  std::vector<vis::Edge> boundary;
+  std::unique_ptr<detail::Boundary> outline;  // the boundary of `free`: nodes, edges, wedges
+  unsigned threads = 0;
   std::vector<int> graph_vertex;  // node -> graph vertex, -1 when not in the graph
   std::vector<int> graph_node;    // graph vertex -> node
   std::vector<Point2> vertex_points;  // graph vertex positions
@@ -114,44 +116,25 @@ struct VisibilityGraph::Impl {
   mutable std::once_flag edges_made;
   double build_seconds = 0.0, visibility_seconds = 0.0;
 
-  void extract_boundary();
+  const std::vector<vis::Node>& nodes() const { return outline->nodes(); }
+  const std::vector<vis::Edge>& boundary() const { return outline->edges(); }
   void find_edges();
-  vis::Node locate(const ExactPoint2& p, const char* what) const;
+  // Where a query point lies: its node (wedges copied from the boundary where it lies on it),
+  // or, when it is not in the closed free region, the status and the reason.
+  struct Placed {
+    vis::Node node;
+    PathStatus status = PathStatus::found;
+    std::string reason;
+    std::optional<std::size_t> obstacle;
+  };
+  Placed locate(const ExactPoint2& p, bool is_start) const;
 };
-
-void VisibilityGraph::Impl::extract_boundary() {
-  // One node per distinct point; a point the boundary passes twice (two obstacles meeting at
-  // a vertex) gets two wedges.
-  std::map<CPoint, int, detail::Kernel::Less_xy_2> ids;
-  auto id_of = [&](const CPoint& p) {
-    auto [it, inserted] = ids.emplace(p, static_cast<int>(nodes.size()));
-    if (inserted) nodes.push_back(make_node(p));
-    return it->second;
-  };
-  auto add_ring = [&](const CPolygon& ring) {
-    std::vector<int> r;
-    for (const CPoint& p : ring.container()) r.push_back(id_of(p));
-    const std::size_t m = r.size();
-    for (std::size_t i = 0; i < m; ++i) {
-      const int a = r[i], b = r[(i + 1) % m];
-      const int e = static_cast<int>(boundary.size());
-      boundary.push_back({a, b});
-      nodes[static_cast<std::size_t>(a)].edges.push_back(e);
-      nodes[static_cast<std::size_t>(b)].edges.push_back(e);
-      nodes[static_cast<std::size_t>(b)].wedges.emplace_back(a, r[(i + 2) % m]);
-    }
-  };
-  for (const auto& p : free.impl().polygons) {
-    add_ring(p.outer_boundary());  // counter-clockwise: the region on the left
-    for (auto h = p.holes_begin(); h != p.holes_end(); ++h) add_ring(*h);  // clockwise
-  }
-  vis::compute_turns(nodes);
-}
 
 void VisibilityGraph::Impl::find_edges() {
   const auto t0 = Clock::now();
   const std::vector<vis::Node> none;
-  const vis::Geometry g(nodes, boundary, none);
+  const std::vector<vis::Node>& nodes = this->nodes();
+  const vis::Geometry g(nodes, boundary(), none);
   const int n = g.size();
   const bool reduced = method == VisibilityMethod::reduced;
   graph_vertex.assign(static_cast<std::size_t>(n), -1);
@@ -167,36 +150,52 @@ void VisibilityGraph::Impl::find_edges() {
   // graph, neighbours in increasing order with their lengths, so the rows need no transposing
   // afterwards (the naive oracle tests each pair once and mirrors).
   const std::size_t count = graph_node.size();
-  const unsigned workers = count < 256 ? 1u : std::max(1u, std::min(8u, std::thread::hardware_concurrency()));
+  unsigned workers = threads != 0 ? threads : std::max(1u, std::thread::hardware_concurrency());
+  if (count < 256) workers = 1;
   rows.targets.assign(count, {});
   rows.weights.assign(count, {});
   std::atomic<std::size_t> next{0};
+  // The first exception a worker meets stops every worker and reaches the caller (a thread
+  // that lets one escape would terminate the process).
+  std::exception_ptr failure;
+  std::mutex failure_mutex;
   auto work = [&] {
-    std::vector<char> visible(static_cast<std::size_t>(n));
-    // Sources are taken from a shared counter, so a slower core simply does fewer.
-    for (std::size_t k; (k = next.fetch_add(1)) < count;) {
-      const int u = graph_node[k];
-      std::vector<std::uint32_t>& out = rows.targets[k];
-      if (method == VisibilityMethod::naive) {
-        for (std::size_t j = k + 1; j < count; ++j) {
-          if (visible_naive(g, u, graph_node[j])) out.push_back(static_cast<std::uint32_t>(j));
+    try {
+      std::vector<char> visible(static_cast<std::size_t>(n));
+      // Sources are taken from a shared counter, so a slower core simply does fewer.
+      for (std::size_t k; (k = next.fetch_add(1)) < count;) {
+        const int u = graph_node[k];
+        std::vector<std::uint32_t>& out = rows.targets[k];
+        if (method == VisibilityMethod::naive) {
+          for (std::size_t j = k + 1; j < count; ++j) {
+            if (visible_naive(g, u, graph_node[j])) out.push_back(static_cast<std::uint32_t>(j));
+          }
+          continue;
         }
-        continue;
+        vis::sweep_visibility(g, u, vis::edges_through(g, u), visible, reduced);
+        for (std::size_t j = 0; j < count; ++j) {
+          const int v = graph_node[j];
+          if (j != k && visible[static_cast<std::size_t>(v)] && keep(u, v)) out.push_back(static_cast<std::uint32_t>(j));
+        }
+        std::vector<double>& lengths = rows.weights[k];
+        lengths.reserve(out.size());
+        for (std::uint32_t j : out) lengths.push_back(exact_distance(nodes[static_cast<std::size_t>(u)], nodes[static_cast<std::size_t>(graph_node[j])]));
       }
-      vis::sweep_visibility(g, u, vis::edges_through(g, u), visible, reduced);
-      for (std::size_t j = 0; j < count; ++j) {
-        const int v = graph_node[j];
-        if (j != k && visible[static_cast<std::size_t>(v)] && keep(u, v)) out.push_back(static_cast<std::uint32_t>(j));
-      }
-      std::vector<double>& lengths = rows.weights[k];
-      lengths.reserve(out.size());
-      for (std::uint32_t j : out) lengths.push_back(exact_distance(nodes[static_cast<std::size_t>(u)], nodes[static_cast<std::size_t>(graph_node[j])]));
+    } catch (...) {
+      const std::lock_guard<std::mutex> lock(failure_mutex);
+      if (!failure) failure = std::current_exception();
+      next.store(count);  // the others stop after their current source
     }
   };
-  std::vector<std::thread> threads;
-  for (unsigned w = 1; w < workers; ++w) threads.emplace_back(work);
+  std::vector<std::thread> pool;
+  try {
+    for (unsigned w = 1; w < workers; ++w) pool.emplace_back(work);
+  } catch (const std::system_error&) {
+    // No more threads to be had: the ones started (and this one) share the work.
+  }
   work();
-  for (std::thread& t : threads) t.join();
+  for (std::thread& t : pool) t.join();
+  if (failure) std::rethrow_exception(failure);
   if (method == VisibilityMethod::naive) {
     std::vector<std::vector<std::uint32_t>> lower(count);
     for (std::size_t k = 0; k < count; ++k) {
@@ -212,53 +211,38 @@ void VisibilityGraph::Impl::find_edges() {
   visibility_seconds = seconds_since(t0);
 }
 
-vis::Node VisibilityGraph::Impl::locate(const ExactPoint2& p, const char* what) const {
+VisibilityGraph::Impl::Placed VisibilityGraph::Impl::locate(const ExactPoint2& p, bool is_start) const {
   const CPoint q = detail::to_cgal(p);
-  const std::string name = std::string(what) + " (" + p.x.to_string() + ", " + p.y.to_string() + ")";
-  vis::Node node = make_node(q);
-  bool inside = false;
-  for (const auto& poly : free.impl().polygons) {
-    const CGAL::Bounded_side outer = poly.outer_boundary().bounded_side(q);
-    if (outer == CGAL::ON_UNBOUNDED_SIDE) continue;
-    bool in_hole = false;
-    for (auto h = poly.holes_begin(); h != poly.holes_end() && !in_hole; ++h) {
-      in_hole = h->bounded_side(q) == CGAL::ON_BOUNDED_SIDE;
-    }
-    if (!in_hole) inside = true;
+  Placed placed;
+  placed.node = make_node(q);
+  const detail::Location where = outline->locate(q);
+  if (where.free()) {
+    placed.node.wedges = outline->wedges_at(where);
+    return placed;
   }
-  if (!inside) {
-    for (std::size_t i = 0; i < blocked.size(); ++i) {
-      for (const auto& poly : blocked[i].impl().polygons) {
-        bool in = poly.outer_boundary().bounded_side(q) == CGAL::ON_BOUNDED_SIDE;
-        for (auto h = poly.holes_begin(); h != poly.holes_end() && in; ++h) {
-          in = h->bounded_side(q) == CGAL::ON_UNBOUNDED_SIDE;
-        }
-        if (!in) continue;
-        if (cspace) {
-          throw InvalidArgument(name + " is inside the C-obstacle of " + detail::quoted(scene.obstacles[i].name) +
-                                ": the robot there would overlap the obstacle");
-        }
-        throw InvalidArgument(name + " is inside obstacle " + detail::quoted(scene.obstacles[i].name));
+  const std::string name = std::string(is_start ? "start" : "goal") + " (" + p.x.to_string() + ", " + p.y.to_string() + ")";
+  // Not in the free region: inside some obstacle (or C-obstacle), or beyond the workspace.
+  for (std::size_t i = 0; i < blocked.size(); ++i) {
+    for (const auto& poly : blocked[i].impl().polygons) {
+      bool in = poly.outer_boundary().bounded_side(q) == CGAL::ON_BOUNDED_SIDE;
+      for (auto h = poly.holes_begin(); h != poly.holes_end() && in; ++h) {
+        in = h->bounded_side(q) == CGAL::ON_UNBOUNDED_SIDE;
       }
-    }
-    throw InvalidArgument(name + (cspace ? " puts the robot outside the free space (beyond the bounds)"
-                                         : " is outside the free region (beyond the bounds or enclosures)"));
-  }
-  // On the boundary: copy the wedges of a vertex, or make the straight wedge of an edge.
-  for (const vis::Node& v : nodes) {
-    if (v.exact == q) {
-      node.wedges = v.wedges;
-      return node;
+      if (!in) continue;
+      placed.status = is_start ? PathStatus::start_blocked : PathStatus::goal_blocked;
+      placed.obstacle = i;
+      placed.reason = cspace ? name + " is inside the C-obstacle of " + detail::quoted(scene.obstacles[i].name) +
+                                   ": the robot there would overlap the obstacle"
+                             : name + " is inside obstacle " + detail::quoted(scene.obstacles[i].name);
+      return placed;
     }
   }
-  for (const vis::Edge& e : boundary) {
-    const CPoint& a = nodes[static_cast<std::size_t>(e.a)].exact;
-    const CPoint& b = nodes[static_cast<std::size_t>(e.b)].exact;
-    if (CGAL::collinear(a, q, b) && CGAL::collinear_are_strictly_ordered_along_line(a, q, b)) {
-      node.wedges.emplace_back(e.a, e.b);
-    }
-  }
-  return node;
+  // Outside every obstacle's interior yet not free: beyond the bounds or enclosures (for a robot,
+  // where it would stick out of them), or where obstacles overlap only on their boundaries.
+  placed.status = is_start ? PathStatus::start_outside : PathStatus::goal_outside;
+  placed.reason = name + (cspace ? " puts the robot outside the free space (beyond the bounds)"
+                                 : " is outside the free region (beyond the bounds or enclosures)");
+  return placed;
 }
 
 VisibilityGraph::VisibilityGraph(const Scene& scene_in, const VisibilityOptions& options)
@@ -274,11 +258,12 @@ VisibilityGraph::VisibilityGraph(const Scene& scene_in, const VisibilityOptions&
   detail::CSpace space = detail::build_cspace(m.scene, m.robot, m.theta);
   m.blocked = std::move(space.blocked);
   m.free = std::move(space.free);
-  m.extract_boundary();
-  if (m.nodes.size() >= std::numeric_limits<std::uint32_t>::max()) throw InvalidArgument("too many vertices for a visibility graph");
+  m.outline = std::make_unique<detail::Boundary>(m.free);
+  m.threads = options.threads;
+  if (m.nodes().size() >= std::numeric_limits<std::uint32_t>::max()) throw InvalidArgument("too many vertices for a visibility graph");
   m.find_edges();
   for (int v : m.graph_node) {
-    m.vertex_nodes.push_back(&m.nodes[static_cast<std::size_t>(v)]);
+    m.vertex_nodes.push_back(&m.nodes()[static_cast<std::size_t>(v)]);
     m.vertex_points.push_back(approx(*m.vertex_nodes.back()));
   }
   m.build_seconds = seconds_since(t0);
@@ -312,9 +297,17 @@ ShortestPath VisibilityGraph::shortest_path(const ExactPoint2& start, const Exac
   const Impl& m = *impl_;
   ShortestPath result;
   const auto t0 = Clock::now();
-  std::vector<vis::Node> extra{m.locate(start, "start"), m.locate(goal, "goal")};
+  Impl::Placed placed_start = m.locate(start, true), placed_goal = m.locate(goal, false);
+  for (Impl::Placed* p : {&placed_start, &placed_goal}) {
+    if (p->status == PathStatus::found) continue;
+    result.status = p->status;
+    result.reason = p->reason;
+    result.obstacle = p->obstacle;
+    return result;
+  }
+  std::vector<vis::Node> extra{std::move(placed_start.node), std::move(placed_goal.node)};
   const std::size_t n = m.graph_node.size();
-  const int s_node = static_cast<int>(m.nodes.size());
+  const int s_node = static_cast<int>(m.nodes().size());
   const int g_node = s_node + 1;
   if (start == goal) {
     result.status = PathStatus::found;
@@ -326,7 +319,7 @@ ShortestPath VisibilityGraph::shortest_path(const ExactPoint2& start, const Exac
   std::vector<vis::Arc> from_start;
   std::vector<double> to_goal(n, std::numeric_limits<double>::infinity());
   {
-    const vis::Geometry g(m.nodes, m.boundary, extra);
+    const vis::Geometry g(m.nodes(), m.boundary(), extra);
     std::vector<char> visible(static_cast<std::size_t>(g.size()));
     const bool reduced = m.method == VisibilityMethod::reduced;
     for (const int from : {s_node, g_node}) {
@@ -379,7 +372,11 @@ ShortestPath VisibilityGraph::shortest_path(const ExactPoint2& start, const Exac
     reached = true;
   }
   result.search_seconds = seconds_since(t1);
-  if (!reached) return result;
+  if (!reached) {
+    result.status = PathStatus::no_path;
+    result.reason = "start and goal are in different components of the free region";
+    return result;
+  }
   result.status = PathStatus::found;
   result.length = distance[t];
   auto node_of = [&](std::size_t v) -> const vis::Node& {

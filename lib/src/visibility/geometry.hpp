@@ -1,33 +1,20 @@
 // SPDX-License-Identifier: MIT
-// Private: the exact geometry of visibility (points, boundary edges, wedges), the naive
-// visibility test and Lee's rotational sweep. Predicates first evaluate in doubles with a
+// Private (visibility module): the exact predicates of visibility over a Boundary's nodes and
+// edges plus query points, the naive visibility test and Lee's rotational sweep. Predicates first evaluate in doubles with a
 // rigorous error bound and fall back to exact rational arithmetic (GMP) when the bound cannot
 // decide, so every decision is exact; the data is read-only, so sweeps may run in parallel.
 #pragma once
 
-#include "boundary/node.hpp"
-#include "detail/cgal.hpp"
+#include "boundary/boundary.hpp"
 
 #include <vector>
 
 namespace cspace::detail::vis {
 
-/// A point of the free region's boundary, or a query point.
-struct Node : ExactNode {
-  /// One (prev, next) pair of node ids per time the boundary passes through this point, with
-  /// the free region on the left of prev -> this -> next. Empty for points in the interior;
-  /// a query point inside an edge (a, b) has the one wedge (a, b).
-  std::vector<std::pair<int, int>> wedges;
-  /// Per wedge: the turn prev -> this -> next (+1: convex obstacle corner, -1: reflex, 0: straight).
-  std::vector<signed char> turns;
-  /// Boundary edges with this point as an endpoint.
-  std::vector<int> edges;
-};
-
-/// A directed boundary edge of the free region, the region on its left.
-struct Edge {
-  int a, b;
-};
+/// A boundary point or a query point (the boundary module's node).
+using Node = BoundaryNode;
+/// A directed boundary edge, the free region on its left.
+using Edge = BoundaryEdge;
 
 /// Node ids 0..base.size()-1 are boundary vertices; ids from base.size() on are query points.
 class Geometry {
@@ -112,9 +99,6 @@ class Geometry {
   double orientation_bound_;  // |double determinant - exact| is below this for any three nodes
   double coordinate_bound_;   // |double coordinate - exact| is below this for any node
 };
-
-/// Fills every node's `turns` from its wedges (call once the nodes are complete).
-void compute_turns(std::vector<Node>& nodes);
 
 /// Does segment p-q stay in the closed free region? O(n): the test oracle.
 bool visible_naive(const Geometry& g, int p, int q);
