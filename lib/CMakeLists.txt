@@ -12,6 +12,7 @@ add_library(cspace_objects OBJECT
   src/boundary/boundary.cpp
   src/boundary/node.cpp
   src/bug/bug.cpp
+  src/bug/world.cpp
   src/core/error.cpp
   src/core/exact.cpp
   src/core/scene.cpp

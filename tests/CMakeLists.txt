@@ -35,6 +35,16 @@ target_compile_definitions(cspace_tests PRIVATE
 cspace_set_warnings(cspace_tests)
 gtest_discover_tests(cspace_tests DISCOVERY_TIMEOUT 60)
 
+# Private modules on their own (the boundary, the Bug walker): linked against the library's
+# objects, so they can reach what the shared library does not export.
+add_executable(cspace_internal_tests
+  internal/test_boundary.cpp
+  internal/test_bug_walker.cpp
+)
+target_link_libraries(cspace_internal_tests PRIVATE cspace_objects GTest::gtest_main)
+cspace_set_warnings(cspace_internal_tests)
+gtest_discover_tests(cspace_internal_tests DISCOVERY_TIMEOUT 60 TEST_PREFIX internal.)
+
 if(CSPACE_BUILD_APPS)
   add_subdirectory(apps)
 endif()

@@ -34,6 +34,12 @@ void add_common(CLI::App& app, Options& o) {
   app.add_flag("--json", o.json, "print JSON");
 }
 
+// A start or goal the user put in an obstacle or beyond the bounds is bad input for the app.
+const BugResult& checked(const BugResult& r) {
+  if (r.status != PathStatus::found && r.status != PathStatus::no_path) throw Error(r.reason);
+  return r;
+}
+
 nlohmann::json to_json(const BugResult& r, const char* name) {
   auto points = [](const std::vector<Point2>& v) {
     nlohmann::json a = nlohmann::json::array();
@@ -129,8 +135,8 @@ int main(int argc, char** argv) {
     }
     const FollowSide side = o.right ? FollowSide::right : FollowSide::left;
     if (compare) {
-      const BugResult b1 = run_bug(scene, start, goal, {BugAlgorithm::bug1, side});
-      const BugResult b2 = run_bug(scene, start, goal, {BugAlgorithm::bug2, side});
+      const BugResult b1 = checked(run_bug(scene, start, goal, {BugAlgorithm::bug1, side}));
+      const BugResult b2 = checked(run_bug(scene, start, goal, {BugAlgorithm::bug2, side}));
       if (o.json) {
         std::cout << nlohmann::json{{"scene", o.scene}, {"bug1", to_json(b1, "bug1")}, {"bug2", to_json(b2, "bug2")}}.dump(2)
                   << "\n";
@@ -162,7 +168,7 @@ int main(int argc, char** argv) {
       return 0;
     }
     const bool bug1 = o.algorithm == "bug1";
-    const BugResult r = run_bug(scene, start, goal, {bug1 ? BugAlgorithm::bug1 : BugAlgorithm::bug2, side});
+    const BugResult r = checked(run_bug(scene, start, goal, {bug1 ? BugAlgorithm::bug1 : BugAlgorithm::bug2, side}));
     const std::string report = o.json ? to_json(r, bug1 ? "bug1" : "bug2").dump(2) + "\n" : text(r, bug1 ? "Bug 1" : "Bug 2", bug1);
     if (!o.svg.empty()) write_file_atomically(o.svg, picture(scene, start, goal, r));
     std::cout << report;

@@ -103,8 +103,19 @@ TEST(Bug, StartOnABoundary) {
   const BugResult free = run_bug(s, {Decimal(6), Decimal(5)}, {Decimal(9), Decimal(5)});
   EXPECT_TRUE(free.hits.empty());
   EXPECT_DOUBLE_EQ(free.length, 3.0);
-  EXPECT_THROW(run_bug(s, {Decimal(5), Decimal(5)}, {Decimal(9), Decimal(5)}), InvalidArgument);
-  EXPECT_THROW(run_bug(s, {Decimal(1), Decimal(1)}, {Decimal(11), Decimal(5)}), InvalidArgument);
+  // Inside the obstacle, or beyond the bounds: statuses that say why, and no trace.
+  const BugResult inside = run_bug(s, {Decimal(5), Decimal(5)}, {Decimal(9), Decimal(5)});
+  EXPECT_EQ(inside.status, PathStatus::start_blocked);
+  EXPECT_EQ(inside.reason, "start (5, 5) is inside obstacle 'A'");
+  EXPECT_TRUE(inside.trace.empty());
+  const BugResult beyond = run_bug(s, {Decimal(1), Decimal(1)}, {Decimal(11), Decimal(5)});
+  EXPECT_EQ(beyond.status, PathStatus::goal_outside);
+  EXPECT_EQ(beyond.reason, "goal (11, 5) is outside the bounds");
+  // On the edge two squares share: free of both interiors, but inside their union.
+  const Scene pair = parse_scene("bounds 0 0 10 10\nrect A 2 2 2 2\nrect B 4 2 2 2\n");
+  const BugResult seam = run_bug(pair, {Decimal(4), Decimal(3)}, {Decimal(9), Decimal(9)});
+  EXPECT_EQ(seam.status, PathStatus::start_blocked);
+  EXPECT_NE(seam.reason.find("inside their union"), std::string::npos) << seam.reason;
 }
 
 // Random worlds: the trace stays in the closed free region and in bounds, the bounds hold, and

@@ -33,8 +33,11 @@ struct BugOptions {
 
 /// What a Bug run did.
 struct BugResult {
-  PathStatus status = PathStatus::no_path;  ///< reached the goal, or reported that it cannot
-  std::string reason;                       ///< why not, when not reached
+  /// found (reached the goal), no_path (the algorithm's failure rule fired: the goal cannot be
+  /// reached), start_blocked / goal_blocked (inside an obstacle, or where obstacles meet along
+  /// an edge), start_outside / goal_outside (beyond the bounds or enclosures; no trace then).
+  PathStatus status = PathStatus::no_path;
+  std::string reason;                       ///< why not, when not found
   std::vector<Point2> trace;                ///< the robot's path, start first
   double length = 0.0;                      ///< length of the trace
   std::vector<Point2> hits;                 ///< hit points H1, H2, ... in order
@@ -52,8 +55,9 @@ struct BugResult {
 /// Runs Bug 1 or Bug 2 from `start` to `goal` in the scene's free region: obstacles merged by
 /// exact union, inside the bounds (or enclosures, or the box around everything grown by one).
 /// The robot moves straight toward the goal; on contact it follows the boundary edge by edge
-/// (hit and leave points are exact rationals). Both always terminate. InvalidArgument when
-/// start or goal is not in the closed free region.
+/// (hit and leave points are exact rationals). Both always terminate. A start or goal outside
+/// the closed free region is a status (see BugResult::status); a broken internal invariant
+/// (the walk losing its way round an obstacle) throws InternalError, never "no path".
 CSPACE_EXPORT BugResult run_bug(const Scene& scene, const ExactPoint2& start, const ExactPoint2& goal,
                                 const BugOptions& options = {});
 

@@ -4,6 +4,9 @@
 #include <cspace/error.hpp>
 #include <cspace/minkowski.hpp>
 
+#include "bug/walker.hpp"
+#include "bug/world.hpp"
+#include "detail/assert.hpp"
 #include "detail/region_impl.hpp"
 #include "detail/scene_checks.hpp"
 
@@ -23,212 +26,18 @@ using detail::CPolygonWithHoles;
 using detail::CSegment;
 using detail::FT;
 
-constexpr std::size_t kMaxEvents = 100000;  // a guard: both algorithms end long before
+// A guard on the number of boundary contacts: both algorithms end long before (each obstacle
+// is left at most once per m-line crossing), so reaching it is a broken invariant.
+constexpr std::size_t kMaxEvents = 100000;
 
 double length(const CPoint& a, const CPoint& b) { return std::sqrt(CGAL::to_double(CGAL::squared_distance(a, b))); }
 Point2 approx(const CPoint& p) { return detail::to_point2(p); }
 
-// A boundary loop of the free region, the region on its left going forward.
-struct Ring {
-  std::vector<CPoint> v;
-  double perimeter = 0;
-  std::size_t obstacle = 0;  // the connected piece of the outside it bounds
-  std::size_t size() const { return v.size(); }
-  const CPoint& at(std::size_t i) const { return v[i % v.size()]; }
-};
-
-// Where the boundary passes through a point: the neighbours before and after it on a ring
-// (for a point inside an edge, that edge's ends).
-struct Wedge {
-  std::size_t ring;
-  std::size_t index;  // vertex index, or the edge's first vertex
-  bool on_edge;
-  CPoint prev, next;
-};
-
-class World {
- public:
-  explicit World(const Region& free) : free_(free) {
-    for (const auto& p : free.impl().polygons) {
-      add(p.outer_boundary());
-      for (auto h = p.holes_begin(); h != p.holes_end(); ++h) add(*h);
-    }
-    find_shared_points();
-    // Obstacles, for the bounds: the connected pieces of the outside of the free region (an
-    // obstacle touching the bounds is one piece with everything beyond them). Each ring bounds
-    // exactly one piece; its perimeter is the length of all its rings.
-    if (rings_.empty() || rings_apart()) return;
-    CGAL::Bbox_2 box = rings_.front().v.front().bbox();
-    for (const Ring& r : rings_) {
-      for (const CPoint& v : r.v) box += v.bbox();
-    }
-    const ExactBox2 big{{Decimal::from_double(std::floor(box.xmin()) - 1), Decimal::from_double(std::floor(box.ymin()) - 1)},
-                        {Decimal::from_double(std::ceil(box.xmax()) + 1), Decimal::from_double(std::ceil(box.ymax()) + 1)}};
-    const Region outside = Region::box(big).subtracted(free);
-    const auto& pieces = outside.impl().polygons;
-    obstacle_perimeters_.assign(pieces.size(), 0.0);
-    for (Ring& r : rings_) {
-      const CPoint probe = CGAL::midpoint(r.v[0], r.v[1]);
-      for (std::size_t k = 0; k < pieces.size(); ++k) {
-        bool on = pieces[k].outer_boundary().bounded_side(probe) == CGAL::ON_BOUNDARY;
-        for (auto h = pieces[k].holes_begin(); h != pieces[k].holes_end() && !on; ++h) {
-          on = h->bounded_side(probe) == CGAL::ON_BOUNDARY;
-        }
-        if (on) {
-          r.obstacle = k;
-          obstacle_perimeters_[k] += r.perimeter;
-          break;
-        }
-      }
-    }
-  }
-
-  const std::vector<Ring>& rings() const { return rings_; }
-
-  // The common case without a Boolean operation (CGAL's difference is slow for a hole with very
-  // many concavities): a free region of one polygon whose rings share no point. The rings of a
-  // region meet only at vertices of both (its polygons come from an arrangement, or have disjoint
-  // holes), so then the outside has one piece beyond the outer boundary and one inside each hole.
-  bool rings_apart() {
-    if (free_.impl().polygons.size() != 1 || !shared_.empty()) return false;
-    obstacle_perimeters_.clear();
-    for (std::size_t r = 0; r < rings_.size(); ++r) {
-      rings_[r].obstacle = r;
-      obstacle_perimeters_.push_back(rings_[r].perimeter);
-    }
-    return true;
-  }
-  double obstacle_perimeter(std::size_t k) const { return obstacle_perimeters_[k]; }
-
-  // Where the boundary passes through a point more than once (obstacles meeting at a vertex):
-  // its occurrences as (ring, vertex index); null at every other point.
-  const std::vector<std::pair<std::size_t, std::size_t>>* occurrences(const CPoint& p) const {
-    const auto it = shared_.find(p);
-    return it == shared_.end() ? nullptr : &it->second;
-  }
-  std::size_t vertex_count() const { return vertex_count_; }
-
-  // In the closed free region?
-  bool contains(const CPoint& q) const {
-    for (const auto& p : free_.impl().polygons) {
-      if (p.outer_boundary().bounded_side(q) == CGAL::ON_UNBOUNDED_SIDE) continue;
-      bool in_hole = false;
-      for (auto h = p.holes_begin(); h != p.holes_end() && !in_hole; ++h) {
-        in_hole = h->bounded_side(q) == CGAL::ON_BOUNDED_SIDE;
-      }
-      if (!in_hole) return true;
-    }
-    return false;
-  }
-
-  // The connected piece of the free region holding q (for the reachability oracle), or -1.
-  int component(const CPoint& q) const {
-    int i = 0;
-    for (const auto& p : free_.impl().polygons) {
-      bool in = p.outer_boundary().bounded_side(q) != CGAL::ON_UNBOUNDED_SIDE;
-      for (auto h = p.holes_begin(); h != p.holes_end() && in; ++h) in = h->bounded_side(q) != CGAL::ON_BOUNDED_SIDE;
-      if (in) return i;
-      ++i;
-    }
-    return -1;
-  }
-
-  std::vector<Wedge> wedges(const CPoint& q) const {
-    std::vector<Wedge> out;
-    for (std::size_t r = 0; r < rings_.size(); ++r) {
-      const Ring& ring = rings_[r];
-      const std::size_t n = ring.size();
-      for (std::size_t i = 0; i < n; ++i) {
-        const CPoint& a = ring.v[i];
-        const CPoint& b = ring.at(i + 1);
-        if (a == q) out.push_back({r, i, false, ring.at(i + n - 1), b});
-        else if (CGAL::collinear(a, q, b) && CGAL::collinear_are_strictly_ordered_along_line(a, q, b)) {
-          out.push_back({r, i, true, a, b});
-        }
-      }
-    }
-    return out;
-  }
-
-  // Does the direction from q towards `toward` point strictly into the outside of the free
-  // region through wedge w? (The outside runs counter-clockwise from prev - q to next - q.)
-  static bool into_outside(const CPoint& q, const Wedge& w, const CPoint& toward) {
-    const CGAL::Orientation ab = CGAL::orientation(q, w.prev, w.next);
-    const bool ad = CGAL::orientation(q, w.prev, toward) == CGAL::LEFT_TURN;
-    const bool db = CGAL::orientation(q, toward, w.next) == CGAL::LEFT_TURN;
-    if (ab == CGAL::LEFT_TURN) return ad && db;
-    if (ab == CGAL::RIGHT_TURN) return ad || db;
-    return ad;
-  }
-  bool blocked(const CPoint& q, const CPoint& toward) const {
-    for (const Wedge& w : wedges(q)) {
-      if (into_outside(q, w, toward)) return true;
-    }
-    return false;
-  }
-
-  // Points where segment a-b meets the boundary, with a and b, sorted from a.
-  std::vector<CPoint> breakpoints(const CPoint& a, const CPoint& b) const {
-    std::vector<CPoint> pts{a, b};
-    const CSegment s(a, b);
-    const CGAL::Bbox_2 box = s.bbox();
-    for (const Ring& ring : rings_) {
-      for (std::size_t i = 0; i < ring.size(); ++i) {
-        const CSegment e(ring.v[i], ring.at(i + 1));
-        if (!CGAL::do_overlap(box, e.bbox()) || !CGAL::do_intersect(s, e)) continue;
-        const auto x = CGAL::intersection(s, e);
-        if (const CPoint* p = boost::get<CPoint>(&*x)) pts.push_back(*p);
-        else if (const CSegment* t = boost::get<CSegment>(&*x)) {
-          pts.push_back(t->source());
-          pts.push_back(t->target());
-        }
-      }
-    }
-    std::sort(pts.begin(), pts.end(), [&](const CPoint& p, const CPoint& q) {
-      return CGAL::compare_distance_to_point(a, p, q) == CGAL::SMALLER;
-    });
-    pts.erase(std::unique(pts.begin(), pts.end()), pts.end());
-    return pts;
-  }
-
- private:
-  void find_shared_points() {
-    struct Occurrence {
-      const CPoint* p;
-      std::size_t ring, index;
-    };
-    std::vector<Occurrence> all;
-    for (std::size_t r = 0; r < rings_.size(); ++r) {
-      for (std::size_t i = 0; i < rings_[r].size(); ++i) all.push_back({&rings_[r].v[i], r, i});
-    }
-    vertex_count_ = all.size();
-    std::sort(all.begin(), all.end(), [](const Occurrence& a, const Occurrence& b) {
-      return CGAL::compare_xy(*a.p, *b.p) == CGAL::SMALLER;
-    });
-    for (std::size_t i = 0; i < all.size();) {
-      std::size_t j = i + 1;
-      while (j < all.size() && *all[j].p == *all[i].p) ++j;
-      if (j - i > 1) {
-        auto& list = shared_[*all[i].p];
-        for (std::size_t k = i; k < j; ++k) list.emplace_back(all[k].ring, all[k].index);
-      }
-      i = j;
-    }
-  }
-
-  void add(const CPolygon& p) {
-    Ring r;
-    r.v.assign(p.vertices_begin(), p.vertices_end());
-    for (std::size_t i = 0; i < r.size(); ++i) r.perimeter += length(r.v[i], r.at(i + 1));
-    rings_.push_back(std::move(r));
-  }
-
-  const Region& free_;
-  std::vector<Ring> rings_;
-  std::vector<double> obstacle_perimeters_;
-  std::map<CPoint, std::vector<std::pair<std::size_t, std::size_t>>, detail::Kernel::Less_xy_2> shared_;
-  std::size_t vertex_count_ = 0;
-};
+using detail::BugWedge;
+using detail::BugWorld;
+using Ring = detail::BugRing;
+using Wedge = detail::BugWedge;
+using World = detail::BugWorld;
 
 // A position while following a ring: on edge `edge` (from v[edge] to v[edge + 1]) at `at`,
 // moving forward (towards v[edge + 1]) or backward.
@@ -250,7 +59,7 @@ class Run {
     CPoint q = start_;
     add_point(q);
     for (std::size_t events = 0;; ++events) {
-      if (events > kMaxEvents) return fail("stopped after " + std::to_string(kMaxEvents) + " boundary contacts");
+      CSPACE_ASSERT(events <= kMaxEvents, "Bug met the boundary more often than any run can");
       const std::optional<CPoint> hit = move_to_goal(q);
       if (!hit) {
         result_.status = PathStatus::found;
@@ -259,7 +68,7 @@ class Run {
       const CPoint h = *hit;
       result_.hits.push_back(approx(h));
       const std::optional<Cursor> c = start_following(h);
-      if (!c) return fail("no boundary to follow at the hit point");
+      CSPACE_ASSERT(c.has_value(), "a hit point lies on a boundary edge the goal direction enters");
       met(w_.rings()[c->ring].obstacle);
       const std::optional<CPoint> leave = options_.algorithm == BugAlgorithm::bug1 ? bug1(*c, h) : bug2(*c, h);
       if (!leave) break;  // failure already recorded
@@ -271,13 +80,6 @@ class Run {
   }
 
  private:
-  BugResult fail(const std::string& why) {
-    result_.status = PathStatus::no_path;
-    result_.reason = why;
-    finish();
-    return result_;
-  }
-
   void finish() {
     double bound = result_.distance;
     for (std::size_t k = 0; k < met_.size(); ++k) {
@@ -414,7 +216,7 @@ class Run {
     double travelled = 0, best_at = 0;
     const Cursor from_h = c;
     for (std::size_t steps = 0;; ++steps) {
-      if (steps > 4 * w_.vertex_count() + 4) return fail_leave("lost the way round the obstacle");
+      CSPACE_ASSERT(steps <= 4 * w_.vertex_count() + 4, "Bug 1 comes back to its hit point within one loop");
       const CPoint end = edge_end(c);
       // Never on the first piece: it starts at h.
       const bool closes = on_piece(c.at, end, h) && back_at_hit(c, end, h, from_h);
@@ -439,7 +241,7 @@ class Run {
     const double perimeter = travelled;
     Cursor back = from_h;
     if (best_at > perimeter - best_at) back = reverse(from_h, h);
-    if (!walk_to(back, best)) return fail_leave("lost the way back to the boundary point closest to the goal");
+    CSPACE_ASSERT(walk_to(back, best), "the boundary point closest to the goal lies on the loop just walked");
     if (w_.blocked(best, goal_)) {
       return fail_leave("Bug 1: the goal direction is blocked at the boundary point closest to the goal");
     }
@@ -453,7 +255,7 @@ class Run {
     const FT hd = CGAL::squared_distance(h, goal_);
     const CSegment mline(start_, goal_);
     for (std::size_t steps = 0;; ++steps) {
-      if (steps > 4 * w_.vertex_count() + 4) return fail_leave("lost the way round the obstacle");
+      CSPACE_ASSERT(steps <= 4 * w_.vertex_count() + 4, "Bug 2 leaves or comes back to its hit point within one loop");
       const CPoint end = edge_end(c);
       const CSegment piece(c.at, end);
       // Candidates on this piece, in travel order: the hit point itself (a full loop) and the
@@ -554,17 +356,39 @@ class Run {
 
 }  // namespace
 
+BugResult detail::walk_bug(const BugWorld& world, const CPoint& start, const CPoint& goal, const BugOptions& options) {
+  return Run(world, start, goal, options).go();
+}
+
 BugResult run_bug(const Scene& scene_in, const ExactPoint2& start, const ExactPoint2& goal, const BugOptions& options) {
   Scene scene = scene_in;
   scene.start = Placement{start, {}};
   scene.goal = Placement{goal, {}};
   scene = detail::with_workspace(scene);
-  for (const auto& [p, what] : {std::pair{&start, "start"}, std::pair{&goal, "goal"}}) {
-    if (auto message = detail::placement_error(scene, Placement{*p, {}}, what)) throw InvalidArgument(*message);
+  BugResult refused;
+  refused.distance = std::hypot(goal.approx().x() - start.approx().x(), goal.approx().y() - start.approx().y());
+  for (const auto& [p, is_start] : {std::pair{&start, true}, std::pair{&goal, false}}) {
+    std::size_t index = 0;
+    const PlacementProblem problem = check_placement(scene, *p, &index);
+    if (problem == PlacementProblem::none) continue;
+    refused.status = problem == PlacementProblem::inside_obstacle ? (is_start ? PathStatus::start_blocked : PathStatus::goal_blocked)
+                                                                  : (is_start ? PathStatus::start_outside : PathStatus::goal_outside);
+    refused.reason = *detail::placement_error(scene, Placement{*p, {}}, is_start ? "start" : "goal");
+    return refused;
   }
   const Region free = free_space(scene, Polygon{});
-  const World world(free);
-  return Run(world, detail::to_cgal(start), detail::to_cgal(goal), options).go();
+  const detail::Boundary boundary(free);
+  // Free of every obstacle's interior, yet inside the union of obstacles that share an edge
+  // there (the robot would be in the solid).
+  for (const auto& [p, is_start] : {std::pair{&start, true}, std::pair{&goal, false}}) {
+    if (boundary.locate(detail::to_cgal(*p)).free()) continue;
+    refused.status = is_start ? PathStatus::start_blocked : PathStatus::goal_blocked;
+    refused.reason = std::string(is_start ? "start" : "goal") + " (" + p->x.to_string() + ", " + p->y.to_string() +
+                     ") is where obstacles meet along an edge, inside their union";
+    return refused;
+  }
+  const World world(boundary, free);
+  return detail::walk_bug(world, detail::to_cgal(start), detail::to_cgal(goal), options);
 }
 
 }  // namespace cspace
