@@ -130,12 +130,9 @@ int run_scen(const std::string& scen_path, std::string map_path, const std::stri
   double seconds = 0;
   std::vector<std::string> mismatches;
   for (const Scenario& s : scenarios) {
-    GridPath p;
-    try {
-      p = engine.search(s.start, s.goal, h);
-    } catch (const InvalidArgument& e) {
-      throw ParseError(scen_path, s.line, 1, e.what());
-    }
+    const GridPath p = engine.search(s.start, s.goal, h);
+    // A scenario whose start or goal is off the map or blocked is a bad scenario file.
+    if (p.status != PathStatus::found && p.status != PathStatus::no_path) throw ParseError(scen_path, s.line, 1, p.reason);
     expansions += p.expansions;
     seconds += p.seconds;
     const bool ok = p.status == PathStatus::found && std::fabs(p.cost - s.optimal) <= 1e-4;
@@ -202,13 +199,15 @@ int run_plan(const MapOptions& o, const std::vector<int>& start_xy, const std::v
   GridSearch engine(map, moves_of(o));
   const Heuristic h = Heuristic::parse(search == "dijkstra" ? "zero" : heuristic);
   const GridPath path = engine.search(start, goal, h, search == "wastar" ? weight : 1.0);
+  if (path.status != PathStatus::found && path.status != PathStatus::no_path) throw Error(path.reason);
   const std::string picture_text = svg.empty() ? std::string() : picture(map, engine, path, start, goal);
   std::ostringstream out;
   const bool found = path.status == PathStatus::found;
   if (json) {
     nlohmann::json cells = nlohmann::json::array();
     for (const Cell& c : path.cells) cells.push_back({c.x, c.y});
-    out << nlohmann::json{{"map", o.path}, {"status", found ? "found" : "no_path"}, {"cost", path.cost},
+    out << nlohmann::json{{"map", o.path}, {"status", to_string(path.status)},
+                          {"cost", found ? nlohmann::json(path.cost) : nlohmann::json(nullptr)},
                           {"length_cells", path.cells.size()}, {"path", cells}, {"expansions", path.expansions},
                           {"seconds", path.seconds}, {"heuristic", h.name()}, {"search", search}, {"weight", weight}}
                 .dump(2)

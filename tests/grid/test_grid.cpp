@@ -8,6 +8,8 @@
 
 #include <gtest/gtest.h>
 
+#include <memory>
+
 #include <cmath>
 #include <random>
 
@@ -217,9 +219,25 @@ TEST(GridSearch, CornerCuttingRule) {
   GridSearch strict(map, GridMoves{8, true, false}), cutting(map, GridMoves{8, true, true});
   EXPECT_DOUBLE_EQ(strict.search({0, 0}, {1, 1}, Heuristic::parse("octile")).cost, 2.0);
   EXPECT_DOUBLE_EQ(cutting.search({0, 0}, {1, 1}, Heuristic::parse("octile")).cost, std::sqrt(2.0));
-  EXPECT_THROW(strict.search({1, 0}, {1, 1}, Heuristic::parse("octile")), InvalidArgument);  // blocked start
-  EXPECT_THROW(strict.search({0, 0}, {5, 1}, Heuristic::parse("octile")), InvalidArgument);  // outside
+  const GridPath blocked = strict.search({1, 0}, {1, 1}, Heuristic::parse("octile"));
+  EXPECT_EQ(blocked.status, PathStatus::start_blocked);
+  EXPECT_EQ(blocked.reason, "start (1, 0) is blocked");
+  const GridPath outside = strict.search({0, 0}, {5, 1}, Heuristic::parse("octile"));
+  EXPECT_EQ(outside.status, PathStatus::goal_outside);
+  EXPECT_EQ(outside.reason, "goal (5, 1) is outside the 2 x 2 grid");
   EXPECT_THROW(strict.search({0, 0}, {1, 1}, Heuristic::parse("octile"), 0.5), InvalidArgument);
+}
+
+TEST(GridSearch, TheEngineOutlivesItsMap) {
+  // The engine copies the cells: the map may go away (or change) after it is built.
+  auto map = std::make_unique<GridMap>(GridMap::parse_ascii("...\n.@.\n...\n"));
+  GridSearch engine(*map, GridMoves{8, true, false});
+  map.reset();
+  const GridPath p = engine.search({0, 0}, {2, 2}, Heuristic::parse("octile"));
+  ASSERT_EQ(p.status, PathStatus::found);
+  EXPECT_DOUBLE_EQ(p.cost, 4.0);  // round the blocked centre (no diagonal may pass it)
+  EXPECT_TRUE(engine.expanded(0, 0));
+  EXPECT_FALSE(engine.expanded(7, 7));
 }
 
 // The audit facts of the write-up, on an empty grid and on the arena map.

@@ -93,7 +93,10 @@ class CSPACE_EXPORT Heuristic {
 
 /// The result of a grid search.
 struct GridPath {
-  PathStatus status = PathStatus::no_path;  ///< found, or no path
+  /// found; no_path; start_blocked / goal_blocked (a blocked cell); start_outside /
+  /// goal_outside (off the grid).
+  PathStatus status = PathStatus::no_path;
+  std::string reason;                       ///< why not found, e.g. "start (0, 0) is blocked"
   double cost = 0.0;                        ///< path cost under the cost model
   std::vector<Cell> cells;                  ///< start to goal
   std::size_t expansions = 0;               ///< nodes expanded (closed)
@@ -107,14 +110,16 @@ struct GridPath {
 /// admissible heuristic). Not thread-safe: one engine per thread.
 class CSPACE_EXPORT GridSearch {
  public:
-  /// An engine for `map` (kept by reference: it must outlive the engine) and `moves`.
+  /// An engine for `map` and `moves`. The engine copies the cells it needs (with a blocked
+  /// border), so `map` may be destroyed or changed afterwards.
   GridSearch(const GridMap& map, const GridMoves& moves);
   ~GridSearch();
   GridSearch(GridSearch&&) noexcept;
   GridSearch& operator=(GridSearch&&) noexcept;
 
-  /// Searches from start to goal. InvalidArgument when a cell is outside the grid or blocked,
-  /// or the weight is below 1 or not finite.
+  /// Searches from start to goal. A start or goal off the grid or on a blocked cell is a status
+  /// (start_outside, start_blocked, ...); InvalidArgument when the weight is below 1 or not
+  /// finite.
   GridPath search(const Cell& start, const Cell& goal, const Heuristic& heuristic, double weight = 1.0);
   /// After a search: was the cell expanded by it?
   bool expanded(int x, int y) const;

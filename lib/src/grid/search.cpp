@@ -72,7 +72,7 @@ void check_cell(const GridMap& map, const Cell& c, const char* what) {
 }  // namespace
 
 struct GridSearch::Impl {
-  const GridMap& map;
+  int width, height;  // of the map (the engine keeps its own padded copy of the cells)
   Padded grid;
   // Per padded cell; valid only where stamp == generation.
   std::vector<double> g, f;
@@ -82,7 +82,7 @@ struct GridSearch::Impl {
   std::vector<std::int32_t> heap;  // binary heap of cells, (f, -g) ascending
   std::uint32_t generation = 0;
 
-  Impl(const GridMap& m, const GridMoves& moves) : map(m), grid(m, moves) {
+  Impl(const GridMap& m, const GridMoves& moves) : width(m.width()), height(m.height()), grid(m, moves) {
     const std::size_t n = grid.free.size();
     g.resize(n);
     f.resize(n);
@@ -141,9 +141,23 @@ GridSearch& GridSearch::operator=(GridSearch&&) noexcept = default;
 
 GridPath GridSearch::search(const Cell& start, const Cell& goal, const Heuristic& heuristic, double weight) {
   Impl& m = *impl_;
-  check_cell(m.map, start, "start");
-  check_cell(m.map, goal, "goal");
   if (!(weight >= 1.0) || !std::isfinite(weight)) throw InvalidArgument("the weight must be a finite number >= 1");
+  // A start or goal off the grid or on a blocked cell is an outcome, with the reason.
+  for (const auto& [c, is_start] : {std::pair{start, true}, std::pair{goal, false}}) {
+    const char* what = is_start ? "start" : "goal";
+    const std::string where = std::string(what) + " (" + std::to_string(c.x) + ", " + std::to_string(c.y) + ")";
+    GridPath refused;
+    if (c.x < 0 || c.y < 0 || c.x >= m.width || c.y >= m.height) {
+      refused.status = is_start ? PathStatus::start_outside : PathStatus::goal_outside;
+      refused.reason = where + " is outside the " + std::to_string(m.width) + " x " + std::to_string(m.height) + " grid";
+      return refused;
+    }
+    if (!m.grid.free[m.grid.index(c.x, c.y)]) {
+      refused.status = is_start ? PathStatus::start_blocked : PathStatus::goal_blocked;
+      refused.reason = where + " is blocked";
+      return refused;
+    }
+  }
   const auto t0 = std::chrono::steady_clock::now();
   if (++m.generation == 0) {  // the stamp wrapped: clear it once every 2^32 searches
     std::fill(m.stamp.begin(), m.stamp.end(), 0);
@@ -216,6 +230,7 @@ GridPath GridSearch::search(const Cell& start, const Cell& goal, const Heuristic
       }
     }
   }
+  if (!found) result.reason = "the goal cannot be reached from the start";
   if (found) {
     result.status = PathStatus::found;
     result.cost = m.g[t];
@@ -229,7 +244,7 @@ GridPath GridSearch::search(const Cell& start, const Cell& goal, const Heuristic
 }
 
 bool GridSearch::expanded(int x, int y) const {
-  if (x < 0 || y < 0 || x >= impl_->map.width() || y >= impl_->map.height()) return false;
+  if (x < 0 || y < 0 || x >= impl_->width || y >= impl_->height) return false;
   const std::size_t n = impl_->grid.index(x, y);
   return impl_->stamp[n] == impl_->generation && impl_->closed[n];
 }
