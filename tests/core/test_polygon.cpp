@@ -215,5 +215,18 @@ TEST(Polygon, TenThousandHolesAreCheckedOnce) {
   EXPECT_EQ(n->message, "hole 10001 lies inside hole 5051");
 }
 
+TEST(Polygon, LocatePointIsExactOnRingsAndHoles) {
+  const PolygonWithHoles ring{poly({{"0", "0"}, {"0.3", "0"}, {"0.3", "0.3"}, {"0", "0.3"}}),
+                              {poly({{"0.1", "0.1"}, {"0.1", "0.2"}, {"0.2", "0.2"}, {"0.2", "0.1"}})}};
+  auto at = [](const char* x, const char* y) { return ExactPoint2{Decimal::parse(x), Decimal::parse(y)}; };
+  EXPECT_EQ(locate_point(ring, at("0.05", "0.05")), PointSide::inside);
+  EXPECT_EQ(locate_point(ring, at("0.3", "0.15")), PointSide::boundary);  // exactly on the right edge
+  EXPECT_EQ(locate_point(ring, at("0.30000000000000001", "0.15")), PointSide::outside);
+  EXPECT_EQ(locate_point(ring, at("0.15", "0.15")), PointSide::outside);  // in the hole
+  EXPECT_EQ(locate_point(ring, at("0.1", "0.15")), PointSide::boundary);  // on the hole's ring
+  EXPECT_EQ(locate_point(ring.outer, at("0.15", "0.15")), PointSide::inside);  // the ring alone
+  EXPECT_EQ(locate_point(reversed(ring.outer), at("0.15", "0.15")), PointSide::inside);
+}
+
 }  // namespace
 }  // namespace cspace

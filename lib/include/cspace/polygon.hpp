@@ -98,6 +98,18 @@ CSPACE_EXPORT Polygon make_rectangle(const Decimal& x, const Decimal& y, const D
 /// If `polygon` is exactly what make_rectangle() builds, its {x, y, w, h}.
 CSPACE_EXPORT std::optional<std::array<Decimal, 4>> as_rectangle(const Polygon& polygon);
 
+/// Where a point lies relative to a closed polygonal region.
+enum class PointSide {
+  outside,   ///< not in the region (for a polygon with holes: outside it, or inside a hole)
+  boundary,  ///< on a ring
+  inside,    ///< in the interior
+};
+
+/// Where `p` lies relative to the closed polygon (either orientation), exactly. O(n).
+CSPACE_EXPORT PointSide locate_point(const Polygon& polygon, const ExactPoint2& p);
+/// Where `p` lies relative to the closed polygon with holes (on a hole's ring is `boundary`).
+CSPACE_EXPORT PointSide locate_point(const PolygonWithHoles& polygon, const ExactPoint2& p);
+
 /// The first defect of a polygon, decided exactly, or nothing when it is valid. O(n log n)
 /// (CGAL's sweep-line simplicity test); locating the crossing edges of a non-simple polygon
 /// costs O(n²) and is only done when there is one.

@@ -33,6 +33,27 @@ void check_name(const std::string& name, const char* what) {
 
 }  // namespace
 
+PlacementProblem check_placement(const Scene& scene, const ExactPoint2& p, std::size_t* obstacle) {
+  if (scene.bounds) {
+    const ExactBox2& b = *scene.bounds;
+    if (p.x < b.min.x || p.x > b.max.x || p.y < b.min.y || p.y > b.max.y) return PlacementProblem::outside_bounds;
+  }
+  if (!scene.enclosures.empty()) {
+    const bool inside_any = std::any_of(scene.enclosures.begin(), scene.enclosures.end(),
+                                        [&](const Polygon& e) { return locate_point(e, p) != PointSide::outside; });
+    if (!inside_any) return PlacementProblem::outside_enclosures;
+  }
+  for (std::size_t i = 0; i < scene.obstacles.size(); ++i) {
+    // Quick rejection by the outer ring's box before the exact test.
+    const ExactBox2 box = bounding_box(scene.obstacles[i].shape.outer);
+    if (p.x <= box.min.x || p.x >= box.max.x || p.y <= box.min.y || p.y >= box.max.y) continue;
+    if (locate_point(scene.obstacles[i].shape, p) != PointSide::inside) continue;
+    if (obstacle) *obstacle = i;
+    return PlacementProblem::inside_obstacle;
+  }
+  return PlacementProblem::none;
+}
+
 std::optional<std::string> detail::placement_error(const Scene& scene, const Placement& p,
                                                    const char* what) {
   std::size_t index = 0;

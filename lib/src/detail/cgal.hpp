@@ -29,6 +29,10 @@ inline CPoint to_cgal(const ExactPoint2& p) { return {to_ft(p.x), to_ft(p.y)}; }
 CPolygon to_cgal(const Polygon& polygon);
 /// The exact polygon with holes, rings in the same order and orientation.
 CPolygonWithHoles to_cgal(const PolygonWithHoles& polygon);
+/// Where q lies relative to the closed region of a polygon with holes (any ring orientation):
+/// ON_BOUNDED_SIDE inside, ON_BOUNDARY on a ring, ON_UNBOUNDED_SIDE outside or in a hole. The
+/// one exact point-in-polygon test the library's modules share.
+CGAL::Bounded_side bounded_side(const CPolygonWithHoles& polygon, const CPoint& q);
 /// Nearest double point of an exact point.
 inline Point2 to_point2(const CPoint& p) { return {CGAL::to_double(p.x()), CGAL::to_double(p.y())}; }
 

@@ -59,4 +59,16 @@ CPolygonWithHoles to_cgal(const PolygonWithHoles& polygon) {
   return result;
 }
 
+CGAL::Bounded_side bounded_side(const CPolygonWithHoles& polygon, const CPoint& q) {
+  const CGAL::Bounded_side outer = CGAL::bounded_side_2(polygon.outer_boundary().vertices_begin(),
+                                                        polygon.outer_boundary().vertices_end(), q, Kernel());
+  if (outer != CGAL::ON_BOUNDED_SIDE) return outer;
+  for (auto h = polygon.holes_begin(); h != polygon.holes_end(); ++h) {
+    const CGAL::Bounded_side side = CGAL::bounded_side_2(h->vertices_begin(), h->vertices_end(), q, Kernel());
+    if (side == CGAL::ON_BOUNDARY) return CGAL::ON_BOUNDARY;
+    if (side == CGAL::ON_BOUNDED_SIDE) return CGAL::ON_UNBOUNDED_SIDE;
+  }
+  return CGAL::ON_BOUNDED_SIDE;
+}
+
 }  // namespace cspace::detail

@@ -1,8 +1,7 @@
 // SPDX-License-Identifier: MIT
-// Exact validity checks for polygons and scenes (CGAL Epeck predicates).
+// Exact validity checks and point location for polygons (CGAL predicates).
 #include <cspace/error.hpp>
 #include <cspace/polygon.hpp>
-#include <cspace/scene.hpp>
 
 #include "detail/cgal.hpp"
 #include "geometry/defects.hpp"
@@ -403,32 +402,17 @@ void validate(const PolygonWithHoles& polygon, std::string_view name) {
   }
 }
 
-PlacementProblem check_placement(const Scene& scene, const ExactPoint2& p, std::size_t* obstacle) {
-  if (scene.bounds) {
-    const ExactBox2& b = *scene.bounds;
-    if (p.x < b.min.x || p.x > b.max.x || p.y < b.min.y || p.y > b.max.y) {
-      return PlacementProblem::outside_bounds;
-    }
+PointSide locate_point(const Polygon& polygon, const ExactPoint2& p) {
+  return locate_point(PolygonWithHoles{polygon, {}}, p);
+}
+
+PointSide locate_point(const PolygonWithHoles& polygon, const ExactPoint2& p) {
+  switch (detail::bounded_side(detail::to_cgal(polygon), detail::to_cgal(p))) {
+    case CGAL::ON_BOUNDED_SIDE: return PointSide::inside;
+    case CGAL::ON_BOUNDARY: return PointSide::boundary;
+    case CGAL::ON_UNBOUNDED_SIDE: break;
   }
-  const CPoint q = detail::to_cgal(p);
-  if (!scene.enclosures.empty()) {
-    const bool inside_any =
-        std::any_of(scene.enclosures.begin(), scene.enclosures.end(), [&](const Polygon& e) {
-          return detail::to_cgal(e).bounded_side(q) != CGAL::ON_UNBOUNDED_SIDE;
-        });
-    if (!inside_any) return PlacementProblem::outside_enclosures;
-  }
-  for (std::size_t i = 0; i < scene.obstacles.size(); ++i) {
-    const PolygonWithHoles& shape = scene.obstacles[i].shape;
-    if (detail::to_cgal(shape.outer).bounded_side(q) != CGAL::ON_BOUNDED_SIDE) continue;
-    const bool in_hole = std::any_of(shape.holes.begin(), shape.holes.end(), [&](const Polygon& h) {
-      return detail::to_cgal(h).bounded_side(q) != CGAL::ON_UNBOUNDED_SIDE;
-    });
-    if (in_hole) continue;
-    if (obstacle) *obstacle = i;
-    return PlacementProblem::inside_obstacle;
-  }
-  return PlacementProblem::none;
+  return PointSide::outside;
 }
 
 }  // namespace cspace

@@ -3,7 +3,7 @@
 #include <cspace/error.hpp>
 #include <cspace/grid.hpp>
 
-#include "detail/grid.hpp"
+#include "grid/heuristic_node.hpp"
 #include "detail/text.hpp"
 
 #include <algorithm>

@@ -4,7 +4,7 @@
 #include <cspace/error.hpp>
 #include <cspace/grid.hpp>
 
-#include "detail/grid.hpp"
+#include "grid/heuristic_node.hpp"
 
 #include <algorithm>
 #include <chrono>

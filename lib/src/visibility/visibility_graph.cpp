@@ -224,11 +224,7 @@ VisibilityGraph::Impl::Placed VisibilityGraph::Impl::locate(const ExactPoint2& p
   // Not in the free region: inside some obstacle (or C-obstacle), or beyond the workspace.
   for (std::size_t i = 0; i < blocked.size(); ++i) {
     for (const auto& poly : blocked[i].impl().polygons) {
-      bool in = poly.outer_boundary().bounded_side(q) == CGAL::ON_BOUNDED_SIDE;
-      for (auto h = poly.holes_begin(); h != poly.holes_end() && in; ++h) {
-        in = h->bounded_side(q) == CGAL::ON_UNBOUNDED_SIDE;
-      }
-      if (!in) continue;
+      if (detail::bounded_side(poly, q) != CGAL::ON_BOUNDED_SIDE) continue;
       placed.status = is_start ? PathStatus::start_blocked : PathStatus::goal_blocked;
       placed.obstacle = i;
       placed.reason = cspace ? name + " is inside the C-obstacle of " + detail::quoted(scene.obstacles[i].name) +

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// Private: the heuristic expression.
+// Private (grid module): the heuristic expression.
 #pragma once
 
 #include <cspace/grid.hpp>
