@@ -22,6 +22,7 @@ add_executable(cspace_tests
   io/test_errors.cpp
   io/test_wkt.cpp
   io/test_poly.cpp
+  io/test_file.cpp
   io/test_round_trip.cpp
   svg/test_svg.cpp
   visibility/test_visibility_graph.cpp

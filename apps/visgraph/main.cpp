@@ -90,6 +90,7 @@ int main(int argc, char** argv) {
   std::string scene_path, robot_file, svg_path, method_text = "sweep", search_text = "astar";
   std::vector<std::string> robot_rect, start_xy, goal_xy;
   double theta = 0.0;
+  unsigned threads = 0;
   bool json = false, show_graph = false;
   app.add_option("SCENE", scene_path, "scene file (.scene, .wkt or .poly)")->required();
   app.add_option("--start", start_xy, "start point (default: the scene's start)")
@@ -102,6 +103,8 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"naive", "sweep", "reduced"}));
   app.add_option("--search", search_text, "shortest-path search: dijkstra or astar")
       ->check(CLI::IsMember({"dijkstra", "astar"}));
+  app.add_option("--threads", threads, "threads that build the graph: 0 = one per core, 1 = no extra threads")
+      ->check(CLI::Range(0u, 256u));
   app.add_option("--svg", svg_path, "draw obstacles, the path (and the robot along it) to this SVG file");
   app.add_flag("--show-graph", show_graph, "draw the graph's edges in the SVG");
   app.add_flag("--json", json, "print JSON instead of text");
@@ -120,7 +123,7 @@ int main(int argc, char** argv) {
     const VisibilityMethod method = method_text == "naive"   ? VisibilityMethod::naive
                                     : method_text == "reduced" ? VisibilityMethod::reduced
                                                                : VisibilityMethod::sweep;
-    VisibilityOptions options{method, std::nullopt, theta};
+    VisibilityOptions options{method, std::nullopt, theta, threads};
     if (cspace_mode && !robot.is_point()) options.robot = robot.shape;
     const VisibilityGraph graph(scene, options);
     const ExactPoint2 start = scene.start->position, goal = scene.goal->position;

@@ -78,6 +78,7 @@ cspace_app_test(visgraph.poly --exit 0 --stdout "path: (0.5, 11) (2.5, 8) (4, 4)
   -- ${VISGRAPH} ${DATA}/l-room.poly --start 0.5 11 --goal 11 0.5)
 cspace_app_test(visgraph.wkt --exit 0 --stdout "length: 11.6832385059"
   -- ${VISGRAPH} ${DATA}/obstacles.wkt --start 1 1 --goal 9 9)
+cspace_app_test(visgraph.one_thread --exit 0 --stdout "length: 11.6832385059" -- ${VISGRAPH} ${DATA}/env1.scene --threads 1)
 cspace_app_test(visgraph.json --exit 0 --stdout "\"status\": \"found\"" --stdout "\"astar\":"
   -- ${VISGRAPH} ${DATA}/env2.scene --json)
 cspace_app_test(visgraph.start_in_obstacle --exit 1 --empty-stdout --absent out.svg

@@ -61,7 +61,9 @@ CSPACE_EXPORT std::string format(const Scene& scene, SceneFormat format);
 /// Reads a whole file. ParseError at 1:1 when it cannot be opened or read.
 CSPACE_EXPORT std::string read_text_file(const std::string& path);
 /// Writes `content` to `path` through a temporary file in the same folder renamed into place,
-/// so `path` is either left as it was or holds all of `content`. Throws Error on failure.
+/// so `path` is either left as it was or holds all of `content`. The file gets mode 0666 less
+/// the process's umask, like any new file; the umask is never changed. Safe to call from
+/// several threads at once. Throws Error on failure.
 CSPACE_EXPORT void write_file_atomically(const std::string& path, std::string_view content);
 
 }  // namespace cspace

@@ -3,7 +3,9 @@
 #include <cspace/error.hpp>
 #include <cspace/scene_io.hpp>
 
+#include <atomic>
 #include <cerrno>
+#include <chrono>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -32,8 +34,20 @@ std::string read_text_file(const std::string& path) {
 void write_file_atomically(const std::string& path, std::string_view content) {
   const std::filesystem::path target(path);
   const std::filesystem::path folder = target.has_parent_path() ? target.parent_path() : ".";
-  std::string temp = (folder / ("." + target.filename().string() + ".tmp-XXXXXX")).string();
-  const int fd = ::mkstemp(temp.data());
+  // The temporary file is created with mode 0666, which the kernel reduces by the process's
+  // umask as for any new file (mkstemp would make it 0600, and reading the umask means setting
+  // it, which other threads would see). O_EXCL makes the name ours; a name taken is tried again.
+  static std::atomic<unsigned> counter{0};
+  std::string temp;
+  int fd = -1;
+  for (int attempt = 0; attempt < 100 && fd < 0; ++attempt) {
+    const auto tick = std::chrono::steady_clock::now().time_since_epoch().count();
+    temp = (folder / ("." + target.filename().string() + ".tmp-" + std::to_string(::getpid()) + "-" +
+                      std::to_string(counter.fetch_add(1)) + "-" + std::to_string(tick % 1000000)))
+               .string();
+    fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+    if (fd < 0 && errno != EEXIST) break;
+  }
   if (fd < 0) throw Error("cannot write " + path + ": " + std::strerror(errno));
   const char* data = content.data();
   std::size_t left = content.size();
@@ -41,7 +55,7 @@ void write_file_atomically(const std::string& path, std::string_view content) {
     const ssize_t n = ::write(fd, data, left);
     if (n < 0 && errno == EINTR) continue;
     if (n <= 0) {
-      const int err = errno;
+      const int err = n < 0 ? errno : EIO;
       ::close(fd);
       ::unlink(temp.c_str());
       throw Error("cannot write " + path + ": " + std::strerror(err));
@@ -49,10 +63,6 @@ void write_file_atomically(const std::string& path, std::string_view content) {
     data += n;
     left -= static_cast<std::size_t>(n);
   }
-  // mkstemp creates the file 0600; give it the usual permissions under the umask.
-  const mode_t mask = ::umask(0);
-  ::umask(mask);
-  ::fchmod(fd, 0666 & ~mask);
   if (::close(fd) != 0 || std::rename(temp.c_str(), path.c_str()) != 0) {
     const int err = errno;
     ::unlink(temp.c_str());
