@@ -17,10 +17,17 @@ namespace cspace::apps {
 inline constexpr int kExitBadInput = 1;
 /// Exit status for bad usage (unknown option, missing argument).
 inline constexpr int kExitBadUsage = 2;
+/// Exit status for an internal error (a bug in cspace, never the input's fault).
+inline constexpr int kExitInternalError = 3;
+
+/// Makes `--help` show every option's default value (call before adding options; subcommands
+/// made afterwards inherit it).
+inline void show_defaults(CLI::App& app) { app.option_defaults()->always_capture_default(); }
 
 /// Parses the command line, then runs `body`. `--help` prints help and returns 0; a usage
 /// error prints CLI11's message and returns 2; a cspace::Error prints `what()` on stderr and
-/// returns 1. Output files are written by `body` only after all work succeeded.
+/// returns 1; a cspace::InternalError prints it and returns 3. Output files are written by
+/// `body` only after all work succeeded.
 inline int run(CLI::App& app, int argc, char** argv, const std::function<int()>& body) {
   try {
     app.parse(argc, argv);
@@ -40,6 +47,9 @@ inline int run(CLI::App& app, int argc, char** argv, const std::function<int()>&
   } catch (const std::bad_alloc&) {
     std::cerr << "error: out of memory\n";
     return kExitBadInput;
+  } catch (const cspace::InternalError& e) {
+    std::cerr << e.what() << '\n';
+    return kExitInternalError;
   }
 }
 

@@ -26,9 +26,9 @@ struct Options {
 
 void add_common(CLI::App& app, Options& o) {
   app.add_option("SCENE", o.scene, "scene file (.scene, .wkt or .poly)")->required();
-  app.add_option("--start", o.start, "start point (default: the scene's)")->expected(2)->type_name("X Y")
+  app.add_option("--start", o.start, "start point (default: the scene's)")->expected(2)->allow_extra_args(false)->type_name("X Y")
       ->check(cspace::apps::decimal_number());
-  app.add_option("--goal", o.goal, "goal point (default: the scene's)")->expected(2)->type_name("X Y")
+  app.add_option("--goal", o.goal, "goal point (default: the scene's)")->expected(2)->allow_extra_args(false)->type_name("X Y")
       ->check(cspace::apps::decimal_number());
   app.add_flag("--right", o.right, "follow boundaries with the obstacle on the right (default: on the left)");
   app.add_flag("--json", o.json, "print JSON");
@@ -46,8 +46,11 @@ nlohmann::json to_json(const BugResult& r, const char* name) {
     for (const Point2& p : v) a.push_back({p.x(), p.y()});
     return a;
   };
-  return {{"algorithm", name}, {"status", r.status == PathStatus::found ? "reached" : "no_path"},
-          {"reason", r.reason}, {"length", r.length}, {"trace", points(r.trace)}, {"hits", points(r.hits)},
+  // "length" is the path's (null when the goal was not reached); "trace_length" is how far the
+  // robot went either way.
+  return {{"algorithm", name}, {"status", to_string(r.status)}, {"reason", r.reason},
+          {"length", r.status == PathStatus::found ? nlohmann::json(r.length) : nlohmann::json(nullptr)},
+          {"trace_length", r.length}, {"trace", points(r.trace)}, {"hits", points(r.hits)},
           {"leaves", points(r.leaves)}, {"distance", r.distance}, {"perimeters", r.perimeters},
           {"crossings", r.crossings}, {"bound", r.bound}, {"bound_holds", r.bound_holds}};
 }
@@ -72,7 +75,9 @@ std::string text(const BugResult& r, const char* name, bool bug1) {
   return out.str();
 }
 
-std::string picture(const Scene& scene, const ExactPoint2& start, const ExactPoint2& goal, const BugResult& r) {
+// The trace of `r` (and, when comparing, of `second` in another colour) over the scene.
+std::string picture(const Scene& scene, const ExactPoint2& start, const ExactPoint2& goal, const BugResult& r,
+                    const BugResult* second) {
   SvgPalette palette;
   Scene shown = scene;
   shown.start.reset();
@@ -85,6 +90,7 @@ std::string picture(const Scene& scene, const ExactPoint2& start, const ExactPoi
   SvgCanvas canvas = draw_scene(shown, palette, view);
   canvas.segment(SvgLayer::graph_edges, start.approx(), goal.approx(), SvgStyle{"none", "#7f8c8d", 1.2, 1.0, "6 4"});
   canvas.polyline(SvgLayer::paths, r.trace, palette.path);
+  if (second) canvas.polyline(SvgLayer::paths, second->trace, SvgStyle{"none", "#8e44ad", 2.0, 0.9, "5 3"});
   for (std::size_t i = 0; i < r.hits.size(); ++i) {
     canvas.marker(SvgLayer::markers, r.hits[i], 4.0, SvgStyle{"#c0392b", "white", 1.0, 1.0, ""}, "H" + std::to_string(i + 1));
     canvas.label(r.hits[i], "H" + std::to_string(i + 1), 11.0);
@@ -111,66 +117,82 @@ bool endpoints(const Options& o, const Scene& scene, ExactPoint2& start, ExactPo
   return true;
 }
 
+std::string comparison(const Options& o, const BugResult& b1, const BugResult& b2) {
+  char line[256];
+  std::ostringstream out;
+  out << "scene: " << o.scene << " (following with the obstacle on the " << (o.right ? "right" : "left") << ")\n";
+  std::snprintf(line, sizeof line, "%-22s %-16s %-16s\n", "", "Bug 1", "Bug 2");
+  out << line;
+  auto row = [&](const char* what, const std::string& a, const std::string& b) {
+    std::snprintf(line, sizeof line, "%-22s %-16s %-16s\n", what, a.c_str(), b.c_str());
+    out << line;
+  };
+  auto num = [](double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.6g", v);
+    return std::string(buf);
+  };
+  row("result", b1.status == PathStatus::found ? "reached" : "no path", b2.status == PathStatus::found ? "reached" : "no path");
+  row("length", num(b1.length), num(b2.length));
+  row("hits", std::to_string(b1.hits.size()), std::to_string(b2.hits.size()));
+  row("bound", num(b1.bound), num(b2.bound));
+  row("bound holds", b1.bound_holds ? "yes" : "NO", b2.bound_holds ? "yes" : "NO");
+  row("start-goal distance", num(b1.distance), num(b2.distance));
+  const char* shorter = b1.length < b2.length ? "Bug 1" : (b2.length < b1.length ? "Bug 2" : "neither");
+  out << "shorter: " << shorter << "\n";
+  return out.str();
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  const bool compare = argc > 1 && std::strcmp(argv[1], "compare") == 0;
-  CLI::App app{compare ? "cspace-bug compare: run Bug 1 and Bug 2 on the same problem and print them side by side."
-                       : "Bug 1 and Bug 2 for a point robot with a tactile sensor among polygonal obstacles\n"
-                         "(merged by exact union): move toward the goal, follow boundaries on contact, leave by the\n"
-                         "algorithm's rule. Prints the trace, hit and leave points and the length bound.\n"
-                         "`cspace-bug compare SCENE` runs both algorithms side by side."};
-  Options o;
+  CLI::App app{"Bug 1 and Bug 2 for a point robot with a tactile sensor among polygonal obstacles\n"
+               "(merged by exact union): move toward the goal, follow boundaries on contact, leave by the\n"
+               "algorithm's rule. Prints the trace, hit and leave points and the length bound.\n"
+               "`cspace-bug compare SCENE` runs both algorithms side by side."};
+  cspace::apps::show_defaults(app);
+  Options o, c;  // the main command's and compare's (options may stand before or after `compare`)
   add_common(app, o);
-  if (!compare) {
-    app.add_option("--algorithm", o.algorithm, "bug1 or bug2")->check(CLI::IsMember({"bug1", "bug2"}));
-    app.add_option("--svg", o.svg, "draw obstacles, the m-line, the trace and the hit and leave points");
-  }
-  return cspace::apps::run(app, compare ? argc - 1 : argc, compare ? argv + 1 : argv, [&] {
+  app.get_option("SCENE")->required(false);
+  app.add_option("--algorithm", o.algorithm, "bug1 or bug2")->check(CLI::IsMember({"bug1", "bug2"}));
+  app.add_option("--svg", o.svg, "draw obstacles, the m-line, the trace and the hit and leave points");
+  auto* compare = app.add_subcommand("compare", "run Bug 1 and Bug 2 on the same problem and print them side by side");
+  compare->add_option("SCENE", c.scene, "scene file (.scene, .wkt or .poly)")->required();
+  compare->add_option("--svg", c.svg, "draw both traces (Bug 1, then Bug 2) to this SVG file");
+  compare->fallthrough();  // --json, --right, --start, --goal after `compare` belong to the main command
+  app.require_subcommand(0, 1);
+
+  return cspace::apps::run(app, argc, argv, [&] {
+    const bool comparing = compare->parsed();
+    if (comparing) {
+      if (!o.scene.empty()) throw CLI::ParseError("give the scene after 'compare', not before it", cspace::apps::kExitBadUsage);
+      o.scene = c.scene;
+    } else if (o.scene.empty()) {
+      std::cerr << "cspace-bug: SCENE is required\nRun with --help for more information.\n";
+      return cspace::apps::kExitBadUsage;
+    }
     const Scene scene = read_scene_file(o.scene);
+    cspace::apps::note_point_only(scene, "cspace-bug");
     ExactPoint2 start, goal;
     if (!endpoints(o, scene, start, goal)) {
       std::cerr << "cspace-bug: " << o.scene << " has no start or goal: give --start X Y and --goal X Y\n";
       return cspace::apps::kExitBadUsage;
     }
     const FollowSide side = o.right ? FollowSide::right : FollowSide::left;
-    if (compare) {
+    if (comparing) {
       const BugResult b1 = checked(run_bug(scene, start, goal, {BugAlgorithm::bug1, side}));
       const BugResult b2 = checked(run_bug(scene, start, goal, {BugAlgorithm::bug2, side}));
-      if (o.json) {
-        std::cout << nlohmann::json{{"scene", o.scene}, {"bug1", to_json(b1, "bug1")}, {"bug2", to_json(b2, "bug2")}}.dump(2)
-                  << "\n";
-        return 0;
-      }
-      char line[256];
-      std::ostringstream out;
-      out << "scene: " << o.scene << " (following with the obstacle on the " << (o.right ? "right" : "left") << ")\n";
-      std::snprintf(line, sizeof line, "%-22s %-16s %-16s\n", "", "Bug 1", "Bug 2");
-      out << line;
-      auto row = [&](const char* what, const std::string& a, const std::string& b) {
-        std::snprintf(line, sizeof line, "%-22s %-16s %-16s\n", what, a.c_str(), b.c_str());
-        out << line;
-      };
-      auto num = [](double v) {
-        char buf[32];
-        std::snprintf(buf, sizeof buf, "%.6g", v);
-        return std::string(buf);
-      };
-      row("result", b1.status == PathStatus::found ? "reached" : "no path", b2.status == PathStatus::found ? "reached" : "no path");
-      row("length", num(b1.length), num(b2.length));
-      row("hits", std::to_string(b1.hits.size()), std::to_string(b2.hits.size()));
-      row("bound", num(b1.bound), num(b2.bound));
-      row("bound holds", b1.bound_holds ? "yes" : "NO", b2.bound_holds ? "yes" : "NO");
-      row("start-goal distance", num(b1.distance), num(b2.distance));
-      const char* shorter = b1.length < b2.length ? "Bug 1" : (b2.length < b1.length ? "Bug 2" : "neither");
-      out << "shorter: " << shorter << "\n";
-      std::cout << out.str();
+      const std::string report =
+          o.json ? nlohmann::json{{"scene", o.scene}, {"bug1", to_json(b1, "bug1")}, {"bug2", to_json(b2, "bug2")}}.dump(2) + "\n"
+                 : comparison(o, b1, b2);
+      if (!c.svg.empty()) write_file_atomically(c.svg, picture(scene, start, goal, b1, &b2));
+      std::cout << report;
       return 0;
     }
     const bool bug1 = o.algorithm == "bug1";
     const BugResult r = checked(run_bug(scene, start, goal, {bug1 ? BugAlgorithm::bug1 : BugAlgorithm::bug2, side}));
     const std::string report = o.json ? to_json(r, bug1 ? "bug1" : "bug2").dump(2) + "\n" : text(r, bug1 ? "Bug 1" : "Bug 2", bug1);
-    if (!o.svg.empty()) write_file_atomically(o.svg, picture(scene, start, goal, r));
+    if (!o.svg.empty()) write_file_atomically(o.svg, picture(scene, start, goal, r, nullptr));
     std::cout << report;
     return 0;
   });

@@ -11,6 +11,7 @@ int main(int argc, char** argv) {
       "Convert a scene between the .scene, .wkt and .poly formats, and draw it as SVG.\n"
       "The converted text goes to -o FILE, or to standard output when no -o and no --svg is given\n"
       "(or when --to is given without -o). Nothing is written when the input has an error."};
+  cspace::apps::show_defaults(app);
   std::string input, from, to, output, svg;
   const auto formats = CLI::IsMember({"scene", "wkt", "poly"});
   app.add_option("IN", input, "input file (.scene, .wkt or .poly)")->required();

@@ -40,7 +40,9 @@ GridMap load_map(const MapOptions& o) {
   // .scene, .wkt and .poly are scenes to rasterise; everything else is a grid file.
   if (format_from_path(o.path)) {
     if (o.cell.empty()) throw InvalidArgument("rasterising " + o.path + " needs --cell SIZE");
-    return GridMap::rasterize(read_scene_file(o.path), Decimal::parse(o.cell));
+    const Scene scene = read_scene_file(o.path);
+    cspace::apps::note_point_only(scene, "cspace-grid");
+    return GridMap::rasterize(scene, Decimal::parse(o.cell));
   }
   return GridMap::read(o.path);
 }
@@ -198,7 +200,8 @@ int run_plan(const MapOptions& o, const std::vector<int>& start_xy, const std::v
   const Cell start = cell_option(start_xy), goal = cell_option(goal_xy);
   GridSearch engine(map, moves_of(o));
   const Heuristic h = Heuristic::parse(search == "dijkstra" ? "zero" : heuristic);
-  const GridPath path = engine.search(start, goal, h, search == "wastar" ? weight : 1.0);
+  const double used_weight = search == "wastar" ? weight : 1.0;
+  const GridPath path = engine.search(start, goal, h, used_weight);
   if (path.status != PathStatus::found && path.status != PathStatus::no_path) throw Error(path.reason);
   const std::string picture_text = svg.empty() ? std::string() : picture(map, engine, path, start, goal);
   std::ostringstream out;
@@ -206,10 +209,10 @@ int run_plan(const MapOptions& o, const std::vector<int>& start_xy, const std::v
   if (json) {
     nlohmann::json cells = nlohmann::json::array();
     for (const Cell& c : path.cells) cells.push_back({c.x, c.y});
-    out << nlohmann::json{{"map", o.path}, {"status", to_string(path.status)},
+    out << nlohmann::json{{"map", o.path}, {"status", to_string(path.status)}, {"reason", path.reason},
                           {"cost", found ? nlohmann::json(path.cost) : nlohmann::json(nullptr)},
                           {"length_cells", path.cells.size()}, {"path", cells}, {"expansions", path.expansions},
-                          {"seconds", path.seconds}, {"heuristic", h.name()}, {"search", search}, {"weight", weight}}
+                          {"seconds", path.seconds}, {"heuristic", h.name()}, {"search", search}, {"weight", used_weight}}
                 .dump(2)
         << "\n";
   } else {
@@ -233,6 +236,7 @@ int run_plan(const MapOptions& o, const std::vector<int>& start_xy, const std::v
 int main(int argc, char** argv) {
   CLI::App app{"Grid search on occupancy grids: plan a path, audit a heuristic against the true cost-to-go,\n"
                "or run a MovingAI scenario file and check every optimal length."};
+  cspace::apps::show_defaults(app);
   app.require_subcommand(1);
   MapOptions plan_map, audit_map;
   std::vector<int> start_xy, goal_xy, audit_goal;

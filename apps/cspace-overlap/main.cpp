@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <iostream>
@@ -49,7 +50,7 @@ std::vector<PairOverlap> pairs_to_show(const OverlapAnalysis& a) {
 }
 
 std::string table(const Scene& scene, const std::string& path, const Robot& robot, const OverlapAnalysis& a,
-                  double milliseconds) {
+                  double seconds) {
   std::ostringstream out;
   const std::size_t n = scene.obstacles.size();
   out << "scene: " << path << " (" << n << " obstacles, " << n * (n - 1) / 2 << " pairs)\n";
@@ -95,7 +96,7 @@ std::string table(const Scene& scene, const std::string& path, const Robot& robo
   }
   out << "\nclosed passages: " << closed;
   if (!one) out << " (" << opening << " open at some heading)";
-  std::snprintf(line, sizeof line, "\nbroad phase: %zu candidate pairs; analysis took %.1f ms\n", a.candidate_pairs, milliseconds);
+  std::snprintf(line, sizeof line, "\nbroad phase: %zu candidate pairs; analysis took %.1f ms\n", a.candidate_pairs, seconds * 1e3);
   out << line;
   return out.str();
 }
@@ -105,7 +106,7 @@ nlohmann::json relation_json(const Relation& r) {
 }
 
 nlohmann::json to_json(const Scene& scene, const std::string& path, const Robot& robot, const OverlapAnalysis& a,
-                       double milliseconds) {
+                       double seconds) {
   nlohmann::json j;
   j["scene"] = path;
   j["robot"] = {{"name", robot.name}, {"point", robot.is_point()}, {"vertices", robot.shape.vertices.size()}};
@@ -113,7 +114,9 @@ nlohmann::json to_json(const Scene& scene, const std::string& path, const Robot&
   for (const ExactRotation& r : a.rotations) {
     j["headings"].push_back({{"requested_degrees", r.requested_degrees},
                              {"actual_degrees", r.actual_degrees},
-                             {"error_bound_radians", r.error_bound}});
+                             {"error_bound_radians", r.error_bound},
+                             {"quarter_turns", r.quarter_turns},
+                             {"half_tangent", {r.half_tangent, kHalfTangentDenominator}}});
   }
   j["obstacles"] = nlohmann::json::array();
   for (const Obstacle& o : scene.obstacles) j["obstacles"].push_back(o.name);
@@ -145,7 +148,7 @@ nlohmann::json to_json(const Scene& scene, const std::string& path, const Robot&
   j["closed_passages"] = closed;
   j["obstacle_pairs"] = scene.obstacles.size() * (scene.obstacles.size() - (scene.obstacles.empty() ? 0 : 1)) / 2;
   j["candidate_pairs"] = a.candidate_pairs;
-  j["milliseconds"] = milliseconds;
+  j["seconds"] = seconds;
   return j;
 }
 
@@ -201,16 +204,19 @@ int main(int argc, char** argv) {
       "For every pair of obstacles of a scene: do they meet in the workspace, and do their\n"
       "C-space obstacles Q = A + (-R) for the robot R? Pairs disjoint in the workspace whose\n"
       "C-obstacles meet are closed passages: the robot cannot pass between them. All decisions\n"
-      "are exact for the decimal numbers as written."};
-  std::string scene_path, robot_file, svg_path, wkt_path;
-  std::vector<std::string> robot_rect;
-  double theta = 0.0;
+      "are exact for the decimal numbers as written. The robot is the scene's own unless --robot,\n"
+      "--robot-rect or --point says otherwise; the headings are --theta or --thetas, else the\n"
+      "scene's start and goal headings, else 0."};
+  cspace::apps::show_defaults(app);
+  std::string scene_path, svg_path, wkt_path;
+  cspace::apps::RobotOptions robot_options;
+  std::optional<double> theta;
   int thetas = 0;
   bool json = false;
   app.add_option("SCENE", scene_path, "scene file (.scene, .wkt or .poly)")->required();
-  cspace::apps::add_robot_options(app, robot_file, robot_rect);
-  auto* theta_option = app.add_option("--theta", theta, "robot heading in degrees (default 0)");
-  auto* thetas_option = app.add_option("--thetas", thetas, "analyse N headings 0, 360/N, ... degrees")
+  cspace::apps::add_robot_options(app, robot_options);
+  auto* theta_option = app.add_option("--theta", theta, "robot heading in degrees");
+  auto* thetas_option = app.add_option("--thetas", thetas, "analyse N headings 0, 360/N, ... degrees (0: not used)")
                             ->check(CLI::Range(1, 3600));
   theta_option->excludes(thetas_option);
   app.add_flag("--json", json, "print JSON instead of the table");
@@ -219,21 +225,31 @@ int main(int argc, char** argv) {
 
   return cspace::apps::run(app, argc, argv, [&] {
     const Scene scene = read_scene_file(scene_path);
-    const Robot robot = cspace::apps::choose_robot(scene, robot_file, robot_rect);
+    const Robot robot = cspace::apps::choose_robot(scene, robot_options).robot;
     OverlapOptions options;
+    options.thetas_degrees.clear();
     if (thetas > 0) {
-      options.thetas_degrees.clear();
       for (int k = 0; k < thetas; ++k) options.thetas_degrees.push_back(360.0 * k / thetas);
+    } else if (theta) {
+      options.thetas_degrees = {*theta};
     } else {
-      options.thetas_degrees = {theta};
+      // The scene's own headings: at the start and (when it differs) at the goal.
+      for (const auto* p : {&scene.start, &scene.goal}) {
+        if (!*p) continue;
+        const double t = (*p)->theta_degrees.to_double();
+        if (std::find(options.thetas_degrees.begin(), options.thetas_degrees.end(), t) == options.thetas_degrees.end()) {
+          options.thetas_degrees.push_back(t);
+        }
+      }
+      if (options.thetas_degrees.empty()) options.thetas_degrees = {0.0};
     }
     const auto t0 = std::chrono::steady_clock::now();
     const OverlapAnalysis analysis = analyse_overlaps(scene, robot.shape, options);
-    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
     // Everything is produced before anything is written.
-    const std::string report = json ? to_json(scene, scene_path, robot, analysis, ms).dump(2) + "\n"
-                                    : table(scene, scene_path, robot, analysis, ms);
+    const std::string report = json ? to_json(scene, scene_path, robot, analysis, seconds).dump(2) + "\n"
+                                    : table(scene, scene_path, robot, analysis, seconds);
     const std::string svg = svg_path.empty() ? std::string() : picture(scene, analysis);
     const std::string cobstacles = wkt_path.empty() ? std::string() : wkt(scene, analysis);
     if (!svg_path.empty()) write_file_atomically(svg_path, svg);

@@ -83,13 +83,15 @@ std::string picture(const Scene& scene, const VisibilityGraph& graph, const Robo
 int main(int argc, char** argv) {
   CLI::App app{
       "Builds the visibility graph of a scene's free region (obstacles merged by exact union) and\n"
-      "finds the shortest path from start to goal with Boost.Graph. With --robot or --robot-rect\n"
-      "it plans for the robot's reference point among the C-obstacles, so the path is shortest\n"
-      "for the translating robot (to use a scene's own robot, give the scene as --robot).\n"
-      "Without them it plans for a point. Reads .scene, .poly and .wkt files."};
-  std::string scene_path, robot_file, svg_path, method_text = "sweep", search_text = "astar";
-  std::vector<std::string> robot_rect, start_xy, goal_xy;
-  double theta = 0.0;
+      "finds the shortest path from start to goal with Boost.Graph. For a robot (the scene's own,\n"
+      "--robot or --robot-rect) it plans for the robot's reference point among the C-obstacles at\n"
+      "one heading (--theta, else the scene's start heading), so the path is shortest for the\n"
+      "translating robot; --point plans for a point. Reads .scene, .poly and .wkt files."};
+  cspace::apps::show_defaults(app);
+  std::string scene_path, svg_path, method_text = "sweep", search_text = "astar";
+  std::vector<std::string> start_xy, goal_xy;
+  cspace::apps::RobotOptions robot_options;
+  std::optional<double> theta;
   unsigned threads = 0;
   bool json = false, show_graph = false;
   app.add_option("SCENE", scene_path, "scene file (.scene, .wkt or .poly)")->required();
@@ -97,8 +99,8 @@ int main(int argc, char** argv) {
       ->expected(2)->type_name("X Y")->check(cspace::apps::decimal_number());
   app.add_option("--goal", goal_xy, "goal point (default: the scene's goal)")
       ->expected(2)->type_name("X Y")->check(cspace::apps::decimal_number());
-  cspace::apps::add_robot_options(app, robot_file, robot_rect);
-  app.add_option("--theta", theta, "robot heading in degrees (C-space mode)");
+  cspace::apps::add_robot_options(app, robot_options);
+  app.add_option("--theta", theta, "robot heading in degrees (default: the scene's start heading, else 0)");
   app.add_option("--method", method_text, "graph construction: naive (O(n^3) oracle), sweep (Lee, O(n^2 log n)), reduced")
       ->check(CLI::IsMember({"naive", "sweep", "reduced"}));
   app.add_option("--search", search_text, "shortest-path search: dijkstra or astar")
@@ -112,19 +114,20 @@ int main(int argc, char** argv) {
   return cspace::apps::run(app, argc, argv, [&] {
     Scene scene = read_scene_file(scene_path);
     // Robot placements at start and goal are judged in C-space by the graph, not here.
-    if (!start_xy.empty()) scene.start = Placement{cspace::apps::point_option(start_xy), {}};
-    if (!goal_xy.empty()) scene.goal = Placement{cspace::apps::point_option(goal_xy), {}};
+    if (!start_xy.empty()) scene.start = Placement{cspace::apps::point_option(start_xy), scene.start ? scene.start->theta_degrees : Decimal()};
+    if (!goal_xy.empty()) scene.goal = Placement{cspace::apps::point_option(goal_xy), scene.goal ? scene.goal->theta_degrees : Decimal()};
     if (!scene.start || !scene.goal) {
       std::cerr << "visgraph: " << scene_path << " has no start or goal: give --start X Y and --goal X Y\n";
       return cspace::apps::kExitBadUsage;
     }
-    const Robot robot = cspace::apps::choose_robot(scene, robot_file, robot_rect);
-    const bool cspace_mode = !robot_file.empty() || !robot_rect.empty();
+    const cspace::apps::ChosenRobot chosen = cspace::apps::choose_robot(scene, robot_options);
+    const Robot& robot = chosen.robot;
+    const double heading = robot.is_point() ? 0.0 : cspace::apps::one_heading(scene, theta, "visgraph");
     const VisibilityMethod method = method_text == "naive"   ? VisibilityMethod::naive
                                     : method_text == "reduced" ? VisibilityMethod::reduced
                                                                : VisibilityMethod::sweep;
-    VisibilityOptions options{method, std::nullopt, theta, threads};
-    if (cspace_mode && !robot.is_point()) options.robot = robot.shape;
+    VisibilityOptions options{method, std::nullopt, heading, threads};
+    if (!robot.is_point()) options.robot = robot.shape;
     const VisibilityGraph graph(scene, options);
     const ExactPoint2 start = scene.start->position, goal = scene.goal->position;
     const ShortestPath dijkstra = graph.shortest_path(start, goal, SearchAlgorithm::dijkstra);
@@ -132,7 +135,6 @@ int main(int argc, char** argv) {
     const ShortestPath& path = search_text == "dijkstra" ? dijkstra : astar;
     // A start or goal the user gave in an obstacle or beyond the bounds is bad input here.
     if (path.status != PathStatus::found && path.status != PathStatus::no_path) throw Error(path.reason);
-    const Robot drawn = options.robot ? robot : Robot{"point", {}};
 
     std::ostringstream out;
     if (json) {
@@ -140,10 +142,12 @@ int main(int argc, char** argv) {
       j["scene"] = scene_path;
       j["method"] = method_name(method);
       j["search"] = search_text;
-      j["robot"] = {{"name", drawn.name}, {"point", drawn.is_point()}, {"theta_degrees", theta}};
+      j["robot"] = {{"name", robot.name}, {"point", robot.is_point()}, {"source", chosen.source},
+                    {"theta_degrees", heading}};
       j["graph"] = {{"vertices", graph.vertex_count()}, {"edges", graph.edge_count()},
                     {"build_seconds", graph.build_seconds()}, {"visibility_seconds", graph.visibility_seconds()}};
       j["status"] = to_string(path.status);
+      j["reason"] = path.reason;
       j["length"] = path.status == PathStatus::found ? nlohmann::json(path.length) : nlohmann::json(nullptr);
       j["path"] = nlohmann::json::array();
       for (const Point2& p : path.points) j["path"].push_back({p.x(), p.y()});
@@ -154,7 +158,10 @@ int main(int argc, char** argv) {
     } else {
       char line[256];
       out << "scene: " << scene_path << "\n";
-      out << "robot: " << (drawn.is_point() ? std::string("point") : drawn.name + " (C-space mode)") << "\n";
+      out << "robot: "
+          << (robot.is_point() ? std::string("point")
+                               : robot.name + " (" + chosen.source + ", C-space mode at " + apps::shortest(heading) + " degrees)")
+          << "\n";
       std::snprintf(line, sizeof line, "graph: %s, %zu vertices, %zu edges, built in %.3f ms (visibility %.3f ms)\n",
                     method_name(method), graph.vertex_count(), graph.edge_count(), graph.build_seconds() * 1e3,
                     graph.visibility_seconds() * 1e3);
@@ -165,7 +172,7 @@ int main(int argc, char** argv) {
         for (const Point2& p : path.points) out << ' ' << point_text(p);
         out << '\n';
       } else {
-        out << "no path: start and goal are in different components of the free region\n";
+        out << "no path: " << path.reason << "\n";
       }
       std::snprintf(line, sizeof line,
                     "search: %s; settled vertices: dijkstra %zu, astar %zu\n"
@@ -174,7 +181,7 @@ int main(int argc, char** argv) {
                     path.connect_seconds * 1e3, path.search_seconds * 1e3);
       out << line;
     }
-    const std::string svg = svg_path.empty() ? std::string() : picture(scene, graph, drawn, theta, path, show_graph);
+    const std::string svg = svg_path.empty() ? std::string() : picture(scene, graph, robot, heading, path, show_graph);
     if (!svg_path.empty()) write_file_atomically(svg_path, svg);
     std::cout << out.str();
     return 0;

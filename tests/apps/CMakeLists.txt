@@ -72,7 +72,7 @@ cspace_app_test(visgraph.env1_reduced_dijkstra --exit 0 --stdout "length: 11.683
   -- ${VISGRAPH} ${DATA}/env1.scene --method reduced --search dijkstra)
 cspace_app_test(visgraph.env1_naive --exit 0 --stdout "length: 11.6832385059" --stdout "12 vertices, 40 edges"
   -- ${VISGRAPH} ${DATA}/env1.scene --method naive)
-cspace_app_test(visgraph.box_robot --exit 0 --stdout "robot: box (C-space mode)" --stdout "(4.5, 2.75)" --xml box.svg
+cspace_app_test(visgraph.box_robot --exit 0 --stdout "C-space mode at 0 degrees" --stdout "(4.5, 2.75)" --xml box.svg
   -- ${VISGRAPH} ${DATA}/env1.scene --robot ${DATA}/robots/box.scene --svg box.svg --show-graph)
 cspace_app_test(visgraph.poly --exit 0 --stdout "path: (0.5, 11) (2.5, 8) (4, 4) (11, 0.5)"
   -- ${VISGRAPH} ${DATA}/l-room.poly --start 0.5 11 --goal 11 0.5)
@@ -130,8 +130,29 @@ cspace_app_test(bug.bug1_u --exit 0 --stdout "length 54," --stdout "H1 (5, 4)  L
   -- ${BUG} ${DATA}/bug-u.scene --algorithm bug1)
 cspace_app_test(bug.compare_spiral --exit 0 --stdout "shorter: Bug 1" -- ${BUG} compare ${DATA}/bug-spiral.scene)
 cspace_app_test(bug.compare_u --exit 0 --stdout "shorter: Bug 2" -- ${BUG} compare ${DATA}/bug-u.scene)
+# The scene's headings: translating apps refuse differing start and goal headings unless
+# --theta picks one; the overlap analysis looks at both.
+set(TURNING ${CMAKE_CURRENT_SOURCE_DIR}/../data/turning.scene)
+cspace_app_test(visgraph.headings_differ --exit 1 --empty-stdout
+  --stderr "the scene's start heading (0) and goal heading (90) differ"
+  -- ${VISGRAPH} ${TURNING})
+cspace_app_test(visgraph.headings_theta --exit 0 --stdout "C-space mode at 90 degrees" --stdout "length: 8"
+  -- ${VISGRAPH} ${TURNING} --theta 90)
+cspace_app_test(overlap.scene_headings --exit 0 --stdout "headings (degrees): 0 90" --stdout "L     R     disjoint"
+  -- ${OVERLAP} ${TURNING})
+# compare is a real subcommand: the main command's options go before or after it.
+cspace_app_test(bug.json_before_compare --exit 0 --stdout "\"bug2\":" --stdout "\"status\": \"found\""
+  -- ${BUG} --json compare ${DATA}/bug-u.scene)
+cspace_app_test(bug.compare_svg --exit 0 --xml both.svg --stdout "shorter:" -- ${BUG} compare ${DATA}/bug-u.scene --svg both.svg)
+cspace_app_test(bug.scene_robot_noted --exit 0 --stderr "the scene's robot 'box' is not used"
+  -- ${BUG} ${DATA}/narrow-gap.scene)
+# Apps that take a robot use the scene's own (and its heading) unless told otherwise.
+cspace_app_test(visgraph.scene_robot --exit 0 --stdout "robot: box (the scene's, C-space mode at 0 degrees)"
+  -- ${VISGRAPH} ${DATA}/narrow-gap.scene)
+cspace_app_test(visgraph.point_flag --exit 0 --stdout "robot: point" --stdout "length: 8"
+  -- ${VISGRAPH} ${DATA}/narrow-gap.scene --point --start 4.15 1 --goal 4.15 9)
 cspace_app_test(bug.ring --exit 0 --stdout "no path" -- ${BUG} ${CMAKE_CURRENT_SOURCE_DIR}/../data/ring.scene --algorithm bug1)
-cspace_app_test(bug.json --exit 0 --stdout "\"status\": \"reached\"" -- ${BUG} ${DATA}/env1.scene --json)
+cspace_app_test(bug.json --exit 0 --stdout "\"status\": \"found\"" -- ${BUG} ${DATA}/env1.scene --json)
 cspace_app_test(bug.start_inside --exit 1 --empty-stdout --absent out.svg --stderr "start (3.5, 4) is inside obstacle 'A'"
   -- ${BUG} ${DATA}/env1.scene --start 3.5 4 --svg out.svg)
 cspace_app_test(bug.no_goal --exit 2 --empty-stdout --stderr "has no start or goal" -- ${BUG} ${DATA}/l-room.poly)
@@ -185,6 +206,23 @@ cspace_app_test(names.bug --exit 0 --xml names.svg --stdout "reached the goal"
   -- ${BUG} ${NAMES} --svg names.svg)
 cspace_app_test(names.grid --exit 0 --xml names.svg --stdout "cost:"
   -- ${GRID} plan ${NAMES} --cell 0.5 --start 0 0 --goal 39 19 --svg names.svg)
+
+# Every app's --json against its schema (docs/schemas/): a renamed or retyped field fails.
+set(SCHEMAS ${PROJECT_SOURCE_DIR}/docs/schemas)
+set(CHECK_JSON ${CMAKE_CURRENT_SOURCE_DIR}/check-json.py)
+function(cspace_json_test name schema)
+  add_test(NAME app.json_schema.${name} COMMAND ${CHECK_JSON} ${SCHEMAS}/${schema}.schema.json -- ${ARGN})
+endfunction()
+cspace_json_test(visgraph visgraph ${VISGRAPH} ${DATA}/env1.scene --json)
+cspace_json_test(visgraph_robot visgraph ${VISGRAPH} ${DATA}/narrow-gap.scene --json)
+cspace_json_test(visgraph_no_path visgraph ${VISGRAPH} ${CMAKE_CURRENT_SOURCE_DIR}/../data/ring.scene --json)
+cspace_json_test(overlap cspace-overlap ${OVERLAP} ${DATA}/passages.scene --thetas 4 --json)
+cspace_json_test(bug cspace-bug ${BUG} ${DATA}/bug-u.scene --json)
+cspace_json_test(bug_no_path cspace-bug ${BUG} ${CMAKE_CURRENT_SOURCE_DIR}/../data/ring.scene --algorithm bug1 --json)
+cspace_json_test(bug_compare cspace-bug-compare ${BUG} --json compare ${DATA}/bug-spiral.scene)
+cspace_json_test(grid_plan cspace-grid-plan ${GRID} plan ${MAI}/arena.map --start 1 11 --goal 20 24 --json)
+cspace_json_test(grid_audit cspace-grid-audit ${GRID} audit ${MAI}/arena.map --goal 24 24 --all --json)
+cspace_json_test(grid_scen cspace-grid-scen ${GRID} scen ${MAI}/arena.map.scen --json)
 
 # Every app on every bad input file.
 add_test(NAME app.bad_inputs
