@@ -146,13 +146,14 @@ TEST(Bug, RandomWorldsKeepEveryProperty) {
     ExactPoint2 goal{test::decimal(where(rng), 2), test::decimal(where(rng), 2)};
     if (world % 10 == 0) goal = {Decimal(9), Decimal(9)};
     for (auto a : {BugAlgorithm::bug1, BugAlgorithm::bug2}) {
-      BugResult r;
-      try {
-        r = run_bug(s, start, goal, {a, world % 2 ? FollowSide::left : FollowSide::right});
-      } catch (const InvalidArgument&) {
-        break;  // start or goal inside an obstacle
+      const BugResult r = run_bug(s, start, goal, {a, world % 2 ? FollowSide::left : FollowSide::right});
+      if (r.status != PathStatus::found && r.status != PathStatus::no_path) {
+        // Refused: the start or goal is inside an obstacle. That must be true.
+        EXPECT_TRUE(r.status == PathStatus::start_blocked || r.status == PathStatus::goal_blocked) << world << " " << r.reason;
+        EXPECT_NE(check_placement(s, r.status == PathStatus::start_blocked ? start : goal), PlacementProblem::none) << world;
+        break;
       }
-      ++runs;
+      ++runs;  // runs that were not refused
       EXPECT_TRUE(r.bound_holds) << world << ": " << r.length << " > " << r.bound;
       // A leave point is left towards the goal: the next hit is somewhere else, and closer.
       for (std::size_t i = 0; i + 1 < r.hits.size() && i < r.leaves.size(); ++i) {

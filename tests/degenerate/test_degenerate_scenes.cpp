@@ -19,14 +19,19 @@ namespace {
 
 struct DegenerateCase {
   const char* name;
-  bool reachable;  // start and goal in one piece of the free region
+  bool reachable;             // start and goal in one piece of the free region
+  std::size_t meeting_pairs;  // obstacle pairs that touch or overlap in the workspace (counted by hand)
 };
 
+// The pairs, from the files: shared-edges: A-B share x = 3, C lies on both (3); pinch: A and B
+// meet at (2, 2); checkerboard: C touches each of A, B, D, E at a corner (4); island-in-hole:
+// the island's vertex (6, 3) is on the hole's edge; collinear-robot: A and B meet at (4, 4);
+// hit-at-pinch: A and B share (5, 5); the rest are apart.
 const DegenerateCase kCases[] = {
-    {"collinear-runs", true}, {"shared-edges", true},    {"pinch", true},
-    {"checkerboard", true},   {"start-at-vertex", true}, {"on-edges", true},
-    {"slivers", true},        {"island-in-hole", false}, {"collinear-robot", true},
-    {"hit-at-pinch", true},
+    {"collinear-runs", true, 0}, {"shared-edges", true, 3},    {"pinch", true, 1},
+    {"checkerboard", true, 4},   {"start-at-vertex", true, 0}, {"on-edges", true, 0},
+    {"slivers", true, 0},        {"island-in-hole", false, 1}, {"collinear-robot", true, 1},
+    {"hit-at-pinch", true, 1},
 };
 
 Scene load(const DegenerateCase& c) {
@@ -44,8 +49,13 @@ class Degenerate : public ::testing::TestWithParam<DegenerateCase> {};
 
 TEST_P(Degenerate, OverlapAnalysisKeepsItsProperty) {
   const Scene s = load(GetParam());
+  // For a point robot the C-obstacles are the obstacles: the pairs listed are the meeting ones.
+  const OverlapAnalysis point = analyse_overlaps(s, Polygon{}, {{0.0, 90.0}});
+  EXPECT_EQ(point.pairs.size(), GetParam().meeting_pairs);
+  for (const PairOverlap& p : point.pairs) EXPECT_NE(p.workspace.contact, Contact::disjoint) << p.a << "-" << p.b;
   for (const Polygon& robot : {Polygon{}, robot_of(s)}) {
     const OverlapAnalysis a = analyse_overlaps(s, robot, {{0.0, 90.0}});
+    EXPECT_GE(a.pairs.size(), GetParam().meeting_pairs);
     for (const PairOverlap& p : a.pairs) {
       if (p.workspace.contact == Contact::disjoint) continue;
       for (const Relation& q : p.cspace) EXPECT_NE(q.contact, Contact::disjoint) << p.a << "-" << p.b;
@@ -61,11 +71,11 @@ TEST_P(Degenerate, VisibilityGraphsAgree) {
     for (VisibilityMethod m : {VisibilityMethod::naive, VisibilityMethod::sweep, VisibilityMethod::reduced}) {
       const VisibilityGraph g(s, {m, robot, 0.0});
       if (robot) {
-        // In C-space the scene's start may be blocked: that is an error naming it, not a crash.
-        try {
-          g.shortest_path(s.start->position, s.goal->position);
-        } catch (const InvalidArgument& e) {
-          EXPECT_NE(std::string(e.what()).find("start"), std::string::npos) << e.what();
+        // In C-space the scene's start or goal may be blocked: a status naming it, not a crash.
+        const ShortestPath probe = g.shortest_path(s.start->position, s.goal->position);
+        if (probe.status == PathStatus::start_blocked || probe.status == PathStatus::goal_blocked) {
+          EXPECT_TRUE(probe.obstacle.has_value()) << probe.reason;
+          EXPECT_NE(probe.reason.find("C-obstacle"), std::string::npos) << probe.reason;
           continue;
         }
       }

@@ -272,6 +272,37 @@ TEST(HeuristicAudit, WriteUpFactsHoldOnEmptyGridAndArena) {
   EXPECT_GT(e.inadmissible, 0u);
 }
 
+// Inconsistent heuristics, with their worst move worked out by hand, so an audit that always
+// answered "consistent" fails here. On an empty 5 x 4 grid with the goal at (2, 1) and uniform
+// 8-connected moves (every move costs 1), a diagonal step towards the goal lowers Manhattan by 2
+// and octile by 1 + (sqrt 2 - 1) = sqrt 2, so h(n) - c - h(n') is 1 (Manhattan) or sqrt 2 - 1
+// (octile) on exactly those steps: one from each cell off the goal's row and column,
+// (5 - 1)(4 - 1) = 12 moves. Sideways and straight steps never break consistency.
+TEST(HeuristicAudit, InconsistentHeuristicsAndTheirWorstMoves) {
+  const GridMap empty(5, 4);
+  const GridMoves uniform8{8, false, false};
+  const Cell goal{2, 1};
+  for (const auto& [name, excess] : {std::pair{"manhattan", 1.0}, std::pair{"octile", std::sqrt(2.0) - 1}}) {
+    const HeuristicAudit a = audit(empty, uniform8, goal, Heuristic::parse(name));
+    EXPECT_FALSE(a.consistent) << name;
+    EXPECT_EQ(a.inconsistent, 12u) << name;
+    EXPECT_NEAR(a.worst_excess, excess, 1e-12) << name;
+    // The worst move is a diagonal step that brings both coordinates one closer to the goal.
+    const int dx = a.worst_to.x - a.worst_from.x, dy = a.worst_to.y - a.worst_from.y;
+    EXPECT_EQ(std::abs(dx), 1) << name;
+    EXPECT_EQ(std::abs(dy), 1) << name;
+    EXPECT_EQ(std::abs(a.worst_to.x - goal.x), std::abs(a.worst_from.x - goal.x) - 1) << name;
+    EXPECT_EQ(std::abs(a.worst_to.y - goal.y), std::abs(a.worst_from.y - goal.y) - 1) << name;
+    // Both are also inadmissible there: h(0, 0) = 2 + 1 = 3 (Manhattan), 2 + 0.414 (octile), h* = 2.
+    EXPECT_FALSE(a.admissible) << name;
+  }
+  // Chebyshev under the same costs is consistent: each move changes it by at most 1 = c.
+  const HeuristicAudit cheb = audit(empty, uniform8, goal, Heuristic::parse("chebyshev"));
+  EXPECT_TRUE(cheb.consistent);
+  EXPECT_EQ(cheb.inconsistent, 0u);
+  EXPECT_NEAR(cheb.worst_excess, 0.0, 1e-12);  // straight steps towards the goal: 1 - 1 - 0
+}
+
 TEST(Scenarios, BadScenarioFiles) {
   EXPECT_THROW(parse_scenarios("version 1\n0 m.map 10 10 1 1 2\n"), ParseError);
   EXPECT_THROW(parse_scenarios("verzion 1\n"), ParseError);
