@@ -49,15 +49,32 @@ Geometry::Geometry(const std::vector<Node>& base, const std::vector<Edge>& edges
   const double d = 2 * m + e;
   orientation_bound_ = 2 * (4 * e * d + 8 * kU * d * d);  // twice, for safety
   coordinate_bound_ = 2 * err;
+  // Compact copies of what the sweeps read per target (the nodes themselves are large and
+  // scattered: at a few thousand vertices they no longer fit in cache).
+  doubles_exact_.reserve(xy_.size());
+  wedge_start_.assign(1, 0);
+  for (int v = 0; v < static_cast<int>(xy_.size()); ++v) {
+    const Node& n = node(v);
+    doubles_exact_.push_back(n.doubles_exact ? 1 : 0);
+    for (std::size_t i = 0; i < n.wedges.size(); ++i) {
+      const auto [prev, next] = n.wedges[i];
+      const int turn = n.turns.size() == n.wedges.size() ? n.turns[i] : orientation(v, prev, next);
+      wedge_.push_back({prev, next, turn});
+    }
+    wedge_start_.push_back(wedge_.size());
+  }
 }
 
 int Geometry::exact_orientation_of(int i, int j, int k, const XY& a, const XY& b, const XY& c) const {
+  const bool doubles = doubles_exact_[static_cast<std::size_t>(i)] && doubles_exact_[static_cast<std::size_t>(j)] &&
+                       doubles_exact_[static_cast<std::size_t>(k)];
+  const bool same_x = a.x == b.x && b.x == c.x, same_y = a.y == b.y && b.y == c.y;
+  if (doubles && (same_x || same_y)) return 0;
   const Node& na = node(i);
   const Node& nb = node(j);
   const Node& nc = node(k);
-  const bool doubles = na.doubles_exact && nb.doubles_exact && nc.doubles_exact;
-  if (a.x == b.x && b.x == c.x && (doubles || (na.qx == nb.qx && nb.qx == nc.qx))) return 0;
-  if (a.y == b.y && b.y == c.y && (doubles || (na.qy == nb.qy && nb.qy == nc.qy))) return 0;
+  if (same_x && na.qx == nb.qx && nb.qx == nc.qx) return 0;
+  if (same_y && na.qy == nb.qy && nb.qy == nc.qy) return 0;
   return exact_orientation(na, nb, nc);
 }
 
@@ -77,11 +94,10 @@ bool Geometry::strictly_between(int p, int v, int q) const {
 }
 
 bool Geometry::enters_exterior(int v, int toward) const {
-  const Node& node_v = node(v);
-  for (std::size_t i = 0; i < node_v.wedges.size(); ++i) {
-    const auto [prev, next] = node_v.wedges[i];
+  for (const Wedge* w = wedges_begin(v); w != wedges_end(v); ++w) {
+    const int prev = w->prev, next = w->next;
     // The exterior wedge at v runs counter-clockwise from A = prev - v to B = next - v.
-    const int ab = node_v.turns.size() == node_v.wedges.size() ? node_v.turns[i] : orientation(v, prev, next);
+    const int ab = w->turn;
     const int ad = orientation(v, prev, toward);
     const int db = orientation(v, toward, next);
     const bool inside = ab > 0 ? (ad > 0 && db > 0)                   // convex exterior corner
@@ -93,16 +109,16 @@ bool Geometry::enters_exterior(int v, int toward) const {
 }
 
 bool Geometry::is_convex_corner(int v) const {
-  for (const auto& [prev, next] : node(v).wedges) {
-    if (orientation(v, prev, next) > 0) return true;
+  for (const Wedge* w = wedges_begin(v); w != wedges_end(v); ++w) {
+    if (w->turn > 0) return true;
   }
   return false;
 }
 
 bool Geometry::tangent_at(int v, int u) const {
-  for (const auto& [prev, next] : node(v).wedges) {
-    if (orientation(v, prev, next) <= 0) continue;
-    if (orientation(u, v, prev) * orientation(u, v, next) >= 0) return true;
+  for (const Wedge* w = wedges_begin(v); w != wedges_end(v); ++w) {
+    if (w->turn <= 0) continue;
+    if (orientation(u, v, w->prev) * orientation(u, v, w->next) >= 0) return true;
   }
   return false;
 }
@@ -517,11 +533,9 @@ class ArcSweep {
   // enters_exterior(w, p) from those turns: orientation(w, prev, p) = orientation(p, w, prev)
   // and orientation(w, p, next) = −orientation(p, w, next).
   bool exterior_toward_p(int w) {
-    const Node& node = g_.node(w);
-    for (std::size_t i = 0; i < node.wedges.size(); ++i) {
-      const auto [prev, next] = node.wedges[i];
-      const int ab = node.turns.size() == node.wedges.size() ? node.turns[i] : g_.orientation(w, prev, next);
-      const int ad = turn_at(w, prev), db = -turn_at(w, next);
+    for (const Geometry::Wedge* wedge = g_.wedges_begin(w); wedge != g_.wedges_end(w); ++wedge) {
+      const int ab = wedge->turn;
+      const int ad = turn_at(w, wedge->prev), db = -turn_at(w, wedge->next);
       const bool inside = ab > 0 ? (ad > 0 && db > 0) : ab < 0 ? (ad > 0 || db > 0) : ad > 0;
       if (inside) return true;
     }

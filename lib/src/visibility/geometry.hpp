@@ -64,6 +64,13 @@ class Geometry {
   /// The boundary edges with v as an endpoint (a compact copy of `Node::edges`).
   const Incidence* incident_begin(int v) const { return incidence_.data() + incidence_start_[static_cast<std::size_t>(v)]; }
   const Incidence* incident_end(int v) const { return incidence_.data() + incidence_start_[static_cast<std::size_t>(v) + 1]; }
+  /// A wedge at a node (prev, this, next) with its turn orientation(this, prev, next), in a
+  /// compact copy of the nodes' wedges.
+  struct Wedge {
+    int prev, next, turn;
+  };
+  const Wedge* wedges_begin(int v) const { return wedge_.data() + wedge_start_[static_cast<std::size_t>(v)]; }
+  const Wedge* wedges_end(int v) const { return wedge_.data() + wedge_start_[static_cast<std::size_t>(v) + 1]; }
   /// Sign of the lexicographic (x, then y) comparison of two points (exact).
   int compare_xy(int i, int j) const;
   /// True when v lies strictly between p and q on the segment pq.
@@ -93,6 +100,9 @@ class Geometry {
   std::vector<EdgeXY> edge_xy_;
   std::vector<Incidence> incidence_;
   std::vector<std::size_t> incidence_start_;
+  std::vector<Wedge> wedge_;
+  std::vector<std::size_t> wedge_start_;
+  std::vector<char> doubles_exact_;
   const Node* base_data_;
   const Node* extra_data_;
   int base_count_;
