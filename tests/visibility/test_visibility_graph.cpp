@@ -224,17 +224,12 @@ TEST(VisibilityGraph, ReducedAndFullGraphsGiveTheSameShortestPaths) {
     for (int q = 0; q < 5; ++q) {
       const ExactPoint2 a{test::decimal(where(rng), 1), test::decimal(where(rng), 1)};
       const ExactPoint2 b{test::decimal(where(rng), 1), test::decimal(where(rng), 1)};
-      ShortestPath pf;
-      try {
-        pf = full.shortest_path(a, b, SearchAlgorithm::dijkstra);
-      } catch (const InvalidArgument&) {
-        continue;  // a random point in an obstacle
-      }
+      const ShortestPath pf = full.shortest_path(a, b, SearchAlgorithm::dijkstra);
       const ShortestPath pa = full.shortest_path(a, b, SearchAlgorithm::astar);
       const ShortestPath pr = reduced.shortest_path(a, b, SearchAlgorithm::astar);
       ASSERT_EQ(pf.status, pa.status);
       ASSERT_EQ(pf.status, pr.status) << trial;
-      if (pf.status != PathStatus::found) continue;
+      if (pf.status != PathStatus::found) continue;  // no path, or a random point in an obstacle
       ++found;
       EXPECT_NEAR(pf.length, pa.length, 1e-9) << trial;
       EXPECT_NEAR(pf.length, pr.length, 1e-9) << trial << "\n" << format_scene(s);
@@ -284,6 +279,47 @@ TEST(VisibilityGraph, ThreadsBuildTheSameGraphAndQueriesRunConcurrently) {
     found += got[i].status == PathStatus::found;
   }
   EXPECT_GT(found, 10);  // not only blocked starts
+}
+
+// Queries whose start or goal is a boundary vertex: the sweep sees the query point and the
+// vertex as two targets at one point, and must give both the answer of the one segment. The
+// naive method joins its queries by the naive test, so the two must agree on every query.
+TEST(VisibilityGraph, QueriesAtBoundaryVerticesAgreeWithTheNaiveOracle) {
+  // A goal at the corner of a sealed pocket, seen along a boundary that runs through a wall:
+  // there is no path (a sweep that lost the chain of collinear vertices went straight through).
+  const Scene pocket = parse_scene(
+      "bounds 0 0 40 40\nrect A 1 14 29 0.5\nobstacle L 2 5 3 5 4 14 2.5 14\nrect F 2 4 23 1\n"
+      "rect Rw 24 5 1 9\nobstacle T 9 14 11 14 10 13\n");
+  for (VisibilityMethod m : {VisibilityMethod::sweep, VisibilityMethod::naive, VisibilityMethod::reduced}) {
+    EXPECT_EQ(VisibilityGraph(pocket, {m, {}, 0.0}).shortest_path(pt("1.5", "14"), pt("9", "14")).status, PathStatus::no_path);
+  }
+  // Past a triangle whose corner lies on the ray: round it, not through it.
+  const Scene pass = parse_scene("bounds 0 0 40 40\nrect A 1 14 22 0.5\nobstacle D 2 13 4 14 3 15\n");
+  const ShortestPath around = VisibilityGraph(pass).shortest_path(pt("1.5", "14"), pt("23", "14"));
+  ASSERT_EQ(around.status, PathStatus::found);
+  EXPECT_NEAR(around.length, std::hypot(0.5, 1.0) + std::hypot(21.0, 1.0), 1e-12);
+  std::mt19937_64 rng(17);
+  int compared = 0, found = 0;
+  for (int trial = 0; trial < 120; ++trial) {
+    const Scene s = random_scene(rng, trial);
+    const VisibilityGraph sweep(s, {VisibilityMethod::sweep, {}, 0.0});
+    const VisibilityGraph naive(s, {VisibilityMethod::naive, {}, 0.0});
+    const auto& v = sweep.vertices();
+    std::uniform_int_distribution<std::size_t> pick(0, v.size() - 1);
+    for (int q = 0; q < 6; ++q) {
+      const Point2 a = v[pick(rng)], b = v[pick(rng)];
+      const ExactPoint2 ea{Decimal::from_double(a.x()), Decimal::from_double(a.y())};
+      const ExactPoint2 eb{Decimal::from_double(b.x()), Decimal::from_double(b.y())};
+      const ShortestPath ps = sweep.shortest_path(ea, eb), pn = naive.shortest_path(ea, eb);
+      ASSERT_EQ(ps.status, pn.status) << trial << "\n" << format_scene(s);
+      ++compared;
+      if (ps.status != PathStatus::found) continue;
+      ++found;
+      EXPECT_NEAR(ps.length, pn.length, 1e-9) << trial << ": " << a.transpose() << " -> " << b.transpose() << "\n" << format_scene(s);
+    }
+  }
+  EXPECT_EQ(compared, 720);
+  EXPECT_GT(found, 400);
 }
 
 }  // namespace

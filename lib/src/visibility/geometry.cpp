@@ -270,8 +270,8 @@ struct Scratch {
 class ArcSweep {
  public:
   ArcSweep(const Geometry& g, int p, const std::vector<char>& excluded, std::vector<char>& visible,
-           const std::vector<int>& targets, const std::vector<char>* wanted, Scratch& scratch)
-      : g_(g), p_(p), excluded_(excluded), visible_(visible), targets_(targets), wanted_(wanted), half_(scratch.half),
+           const std::vector<int>& targets, Scratch& scratch)
+      : g_(g), p_(p), excluded_(excluded), visible_(visible), targets_(targets), half_(scratch.half),
         side_of_p_(scratch.side_of_p), is_active_(scratch.is_active), where_(scratch.where),
         small_(scratch.small), tree_(ActiveOrder{this}, NodeAllocator<Slot>(&scratch.nodes)), crossing_(scratch.crossing), order_(scratch.order), keyed_(scratch.keyed) {
     side_of_p_.assign(g.edges().size(), 2);
@@ -335,14 +335,8 @@ class ArcSweep {
       else insert_small(e);
     }
     int previous = -1;
-    for (std::size_t i = 0; i < order.size(); ++i) {
-      const int w = order[i];
-      // A target nobody asked about is still decided when the next one lies beyond it on the
-      // same ray (that one's answer starts from it).
-      const bool needed = !wanted_ || (*wanted_)[static_cast<std::size_t>(w)] ||
-                          (i + 1 < order.size() && g_.strictly_between(p_, w, order[i + 1]));
-      if (needed) decide(w, previous);
-      else visible_[static_cast<std::size_t>(w)] = 0;
+    for (int w : order) {
+      decide(w, previous);
       advance_past(w);
       previous = w;
     }
@@ -485,6 +479,10 @@ class ArcSweep {
   // The tests are independent, so the cheap one that rejects most targets (an active edge in
   // front of w) runs before the wedge tests.
   bool sees(int w, int previous) {
+    // A query point at a boundary vertex is a second target at the same point, right after it
+    // in the order: the same segment, so the same answer (the events at the point have already
+    // moved the active edges past it).
+    if (previous >= 0 && g_.compare_xy(previous, w) == 0) return visible_[static_cast<std::size_t>(previous)] != 0;
     // The segment starts at p, or at the previous point when that lies on the segment.
     const bool after_previous = previous >= 0 && g_.strictly_between(p_, previous, w);
     if (after_previous && !visible_[static_cast<std::size_t>(previous)]) return false;
@@ -597,7 +595,6 @@ class ArcSweep {
   const std::vector<char>& excluded_;
   std::vector<char>& visible_;
   const std::vector<int>& targets_;
-  const std::vector<char>* wanted_;
   static constexpr int kTurnCache = 8;
   struct Turn {
     int other, sign;
@@ -625,7 +622,7 @@ bool ActiveOrder::operator()(const Slot& a, const Insertion& x) const { return s
 }  // namespace
 
 void sweep_visibility(const Geometry& g, int p, const std::vector<char>& excluded, std::vector<char>& visible,
-                      bool tangent_only, const std::vector<char>* wanted) {
+                      bool tangent_only) {
   const int n = g.size();
   thread_local Scratch scratch;
   std::vector<int>& targets = scratch.targets;
@@ -641,7 +638,7 @@ void sweep_visibility(const Geometry& g, int p, const std::vector<char>& exclude
     targets.push_back(w);
   }
   if (targets.empty()) return;
-  ArcSweep sweep(g, p, excluded, visible, targets, wanted, scratch);
+  ArcSweep sweep(g, p, excluded, visible, targets, scratch);
   const Node& source = g.node(p);
   if (source.wedges.size() != 1) {
     // Inside the region, or where the boundary passes more than once: every direction.

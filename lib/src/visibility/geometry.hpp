@@ -117,11 +117,10 @@ bool visible_naive(const Geometry& g, int p, int q);
 /// O(n log n). `excluded[e]` marks the boundary edges that pass through p (they are accounted
 /// for by p's wedges). `visible` must have g.size() entries. Only the free directions at p are
 /// swept; with `tangent_only` at a convex corner, only directions along which the line is
-/// tangent to that corner (others are left not visible). With `wanted`, only the nodes it marks
-/// are decided (and those a wanted node behind them on the same ray depends on); the others are
-/// left not visible.
+/// tangent to that corner (others are left not visible). Targets at one point (a query point
+/// at a boundary vertex) get one answer.
 void sweep_visibility(const Geometry& g, int p, const std::vector<char>& excluded, std::vector<char>& visible,
-                      bool tangent_only = false, const std::vector<char>* wanted = nullptr);
+                      bool tangent_only = false);
 
 /// The edges to exclude for a source at node p: edges with an endpoint at p's position or
 /// containing p.

@@ -319,7 +319,12 @@ ShortestPath VisibilityGraph::shortest_path(const ExactPoint2& start, const Exac
     std::vector<char> visible(static_cast<std::size_t>(g.size()));
     const bool reduced = m.method == VisibilityMethod::reduced;
     for (const int from : {s_node, g_node}) {
-      vis::sweep_visibility(g, from, vis::edges_through(g, from), visible);
+      if (m.method == VisibilityMethod::naive) {
+        // The oracle joins its queries by the naive test too, so nothing of the sweep is in it.
+        for (int v = 0; v < g.size(); ++v) visible[static_cast<std::size_t>(v)] = v != from && visible_naive(g, from, v);
+      } else {
+        vis::sweep_visibility(g, from, vis::edges_through(g, from), visible);
+      }
       for (std::size_t k = 0; k < n; ++k) {
         const int v = m.graph_node[k];
         if (!visible[static_cast<std::size_t>(v)] || (reduced && !g.tangent_at(v, from))) continue;
