@@ -103,6 +103,16 @@ TEST(VisibilityGraph, PointsOutsideTheFreeRegionAreStatusesThatNameWhy) {
   // Both bad: the start is reported.
   EXPECT_EQ(g.shortest_path(pt("5", "5"), pt("11", "1")).status, PathStatus::start_blocked);
   EXPECT_EQ(g.shortest_path(pt("4", "5"), pt("10", "10")).status, PathStatus::found);  // boundary points are fine
+  // On the edge two obstacles share: inside their union, so blocked (not "outside").
+  const Scene pair = parse_scene("bounds 0 0 10 10\nrect A 2 2 2 2\nrect B 4 2 2 2\n");
+  const ShortestPath seam = VisibilityGraph(pair).shortest_path(pt("4", "3"), pt("9", "9"));
+  EXPECT_EQ(seam.status, PathStatus::start_blocked);
+  EXPECT_NE(seam.reason.find("inside their union"), std::string::npos) << seam.reason;
+  // A robot as wide as the bounds fits only with zero clearance: blocked; one beyond them: outside.
+  const Polygon wide = make_rectangle(Decimal(-5), Decimal::parse("-0.5"), Decimal(10), Decimal(1));
+  const VisibilityGraph tight(parse_scene("bounds 0 0 10 10\n"), {VisibilityMethod::sweep, wide, 0.0});
+  EXPECT_EQ(tight.shortest_path(pt("5", "0.5"), pt("5", "9.5")).status, PathStatus::start_blocked);
+  EXPECT_EQ(tight.shortest_path(pt("5", "-1"), pt("5", "9.5")).status, PathStatus::start_outside);
   // The names of the statuses are the vocabulary of every app's JSON, and read back.
   for (PathStatus st : {PathStatus::found, PathStatus::no_path, PathStatus::start_blocked, PathStatus::goal_blocked,
                         PathStatus::start_outside, PathStatus::goal_outside, PathStatus::limit_reached}) {

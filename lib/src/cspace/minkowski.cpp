@@ -311,6 +311,7 @@ CSpace build_cspace(const Scene& scene, const Polygon& robot, double theta_degre
       y0 += reflected.top_vertex()->y();
       y1 += reflected.bottom_vertex()->y();
     }
+    out.bounds_box = std::array<FT, 4>{x0, y0, x1, y1};
     workspace = (x0 < x1 && y0 < y1) ? make_region({CPolygonWithHoles(box_polygon(x0, y0, x1, y1))})
                                      : Region();
   }
@@ -320,6 +321,7 @@ CSpace build_cspace(const Scene& scene, const Polygon& robot, double theta_degre
       inside.push_back(reflected.is_empty() ? Region(e) : eroded(e, reflected));
     }
     const Region enclosed = Region::union_of(inside);
+    out.enclosed = enclosed;
     workspace = workspace ? workspace->intersected(enclosed) : enclosed;
   }
   out.blocked.reserve(scene.obstacles.size());
@@ -334,6 +336,19 @@ CSpace build_cspace(const Scene& scene, const Polygon& robot, double theta_degre
   }
   out.free = workspace->subtracted(Region::union_of(out.blocked));
   return out;
+}
+
+bool CSpace::in_workspace(const CPoint& p) const {
+  if (bounds_box) {
+    const auto& [x0, y0, x1, y1] = *bounds_box;
+    if (p.x() < x0 || p.x() > x1 || p.y() < y0 || p.y() > y1) return false;
+  }
+  if (enclosed) {
+    bool in = false;
+    for (const CPolygonWithHoles& poly : enclosed->impl().polygons) in = in || bounded_side(poly, p) != CGAL::ON_UNBOUNDED_SIDE;
+    if (!in) return false;
+  }
+  return true;
 }
 
 }  // namespace detail

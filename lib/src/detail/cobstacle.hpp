@@ -7,6 +7,9 @@
 
 #include "detail/region_impl.hpp"
 
+#include <array>
+#include <optional>
+
 namespace cspace::detail {
 
 /// An exact rotation: sin² + cos² = 1 exactly.
@@ -31,6 +34,13 @@ struct CSpace {
   RationalRotation rotation;
   std::vector<Region> blocked;
   Region free;
+  /// Where the robot stays inside the bounds: the closed box [x0, x1] × [y0, y1] of reference
+  /// points (x0 > x1 or y0 > y1 when the robot is wider than the bounds), when there are bounds.
+  std::optional<std::array<FT, 4>> bounds_box;
+  /// Where it stays inside the enclosures (regularised), when there are enclosures.
+  std::optional<Region> enclosed;
+  /// Is p inside the closed workspace of the reference point (the box and the enclosures)?
+  bool in_workspace(const CPoint& p) const;
 };
 /// The C-space of `robot` (no vertices: a point) at `theta_degrees` in a scene with bounds or
 /// enclosures (InvalidArgument otherwise, or for an invalid robot).

@@ -104,6 +104,7 @@ struct VisibilityGraph::Impl {
   Region free;
   std::vector<Region> blocked;    // per obstacle: the obstacle, or its C-obstacle
   std::unique_ptr<detail::Boundary> outline;  // the boundary of `free`: nodes, edges, wedges
+  detail::CSpace space;           // the rotation and workspace the C-obstacles were built with
   unsigned threads = 0;
   std::vector<int> graph_vertex;  // node -> graph vertex, -1 when not in the graph
   std::vector<int> graph_node;    // graph vertex -> node
@@ -233,11 +234,18 @@ VisibilityGraph::Impl::Placed VisibilityGraph::Impl::locate(const ExactPoint2& p
       return placed;
     }
   }
-  // Outside every obstacle's interior yet not free: beyond the bounds or enclosures (for a robot,
-  // where it would stick out of them), or where obstacles overlap only on their boundaries.
-  placed.status = is_start ? PathStatus::start_outside : PathStatus::goal_outside;
-  placed.reason = name + (cspace ? " puts the robot outside the free space (beyond the bounds)"
-                                 : " is outside the free region (beyond the bounds or enclosures)");
+  // Outside every obstacle's interior yet not free: beyond the bounds or enclosures (for a
+  // robot, where it would stick out of them), or in the free space's closure only where it has
+  // no area (obstacles meeting along an edge; a robot that fits with zero clearance only).
+  if (!space.in_workspace(q)) {
+    placed.status = is_start ? PathStatus::start_outside : PathStatus::goal_outside;
+    placed.reason = name + (cspace ? " puts the robot outside the bounds or enclosures"
+                                   : " is outside the free region (beyond the bounds or enclosures)");
+  } else {
+    placed.status = is_start ? PathStatus::start_blocked : PathStatus::goal_blocked;
+    placed.reason = name + (cspace ? " puts the robot where it fits only with zero clearance (the free space has no area there)"
+                                   : " is where obstacles meet along an edge, inside their union");
+  }
   return placed;
 }
 
@@ -251,9 +259,9 @@ VisibilityGraph::VisibilityGraph(const Scene& scene_in, const VisibilityOptions&
   if (m.cspace) m.robot = *options.robot;
   m.theta = options.theta_degrees;
   // Each C-obstacle once, at one rotation: the free region and point location share them.
-  detail::CSpace space = detail::build_cspace(m.scene, m.robot, m.theta);
-  m.blocked = std::move(space.blocked);
-  m.free = std::move(space.free);
+  m.space = detail::build_cspace(m.scene, m.robot, m.theta);
+  m.blocked = std::move(m.space.blocked);
+  m.free = m.space.free;
   m.outline = std::make_unique<detail::Boundary>(m.free);
   m.threads = options.threads;
   if (m.nodes().size() >= std::numeric_limits<std::uint32_t>::max()) throw InvalidArgument("too many vertices for a visibility graph");
