@@ -79,6 +79,7 @@ TEST(RoundTrip, AtTheEdgeOfTheCoordinateRange) {
       "rect wide -1e100 0 2e100 1\n"
       "rect tall 5 -1e100 1 2e100\n"
       "obstacle tiny 1e-900 1e-900 2e-900 1e-900 1e-900 3e-900\n"
+      "rect finest 3 3 1e-1000 1.0000000001\n"
       "obstacle edge 1e100 -1e100 9.999999999999999999e99 -1e100 1e100 -9e99\n"
       "start -1e100 -1e100\n"
       "goal 1e100 1e100\n");
@@ -95,6 +96,11 @@ TEST(RoundTrip, AtTheEdgeOfTheCoordinateRange) {
     EXPECT_EQ(e.message(), "rectangle 'R' reaches x = 1.8e100, beyond the coordinate range ±1e100");
   }
   EXPECT_THROW(parse_scene("rect R 0 0 2.0000001e100 1\n"), ParseError);
+  // At the fine end: a number whose last digit lies beyond 1e-1000 is refused, whatever its
+  // text exponent, so the writers (which print 1e-1002 for it) never meet it.
+  EXPECT_THROW(parse_scene("rect R 0 0 0.001e-999 1\n"), ParseError);
+  EXPECT_THROW(parse_scene("rect R 0 0 1.5e-1000 1\n"), ParseError);
+  EXPECT_NO_THROW(parse_scene("rect R 0 0 15e-1000 1\n"));
 }
 
 }  // namespace

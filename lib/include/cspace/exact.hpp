@@ -23,8 +23,11 @@ using Point2 = Eigen::Vector2d;
 /// Every coordinate cspace reads is a Decimal; the geometry modules convert it to CGAL's exact
 /// kernel without rounding. `to_double()` gives the nearest double (round-to-nearest-even).
 ///
-/// Limits: the magnitude must be finite as a double (|x| < 1.8e308) and the decimal exponent
-/// of the text must lie within ±1000; parse() rejects anything else with InvalidArgument.
+/// Limits: the magnitude must be finite as a double (|x| < 1.8e308), the decimal exponent of
+/// the text must lie within ±1000, and the value's last digit at most 1000 places after the
+/// point (so `0.001e-999`, which is 1e-1002, is refused); parse() rejects anything else with
+/// InvalidArgument. Then parse(x.to_string()) == x for every x parse() returns, and for sums and
+/// differences of such values.
 class CSPACE_EXPORT Decimal {
  public:
   /// Zero.

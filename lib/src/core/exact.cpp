@@ -126,6 +126,13 @@ Decimal Decimal::parse(std::string_view text) {
   if (!std::isfinite(d.approx_)) {
     throw InvalidArgument(quoted(text) + " is beyond the double range (about ±1.8e308)");
   }
+  // The value's last digit may sit at most 1000 places after the point, so to_string() never
+  // writes what parse() refuses ("0.001e-999" is 1e-1002), and nor do sums and differences of
+  // what was read (a rectangle's width recovered from its corners).
+  if (d.sign() != 0 && d.exponent_ < -kMaxTextExponent) {
+    throw InvalidArgument(quoted(text) + " has digits beyond the " + std::to_string(kMaxTextExponent) +
+                          "th decimal place (cspace reads decimals down to 1e-" + std::to_string(kMaxTextExponent) + ")");
+  }
   return d;
 }
 
