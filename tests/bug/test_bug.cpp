@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
 #include <cspace/bug.hpp>
+#include <cspace/visibility_graph.hpp>
 #include <cspace/error.hpp>
 #include <cspace/region.hpp>
 #include <cspace/scene_io.hpp>
@@ -7,6 +8,8 @@
 #include "cspace/random_polygons.hpp"
 
 #include <gtest/gtest.h>
+
+#include <algorithm>
 
 namespace cspace {
 namespace {
@@ -194,6 +197,35 @@ TEST(Bug, RandomWorldsKeepEveryProperty) {
   EXPECT_GE(runs, 500);
   EXPECT_GT(reached, 300);
   EXPECT_GT(unreachable, 20);
+}
+
+TEST(Bug, AGoalOnAnEdgeReachedFromInsideCountsAsACrossing) {
+  // The m-line enters O6 at (10.6, 6) and ends at the goal on O6's long edge: it crosses O6's
+  // boundary twice (in, and out at the goal), so n = 2 and Bug 2's bound covers going round.
+  const Scene s = parse_scene(
+      "bounds 0 0 12 12\nobstacle O5 8 2 9 2 8 6\nobstacle O6 9 4 11 6 9 6\n");
+  const BugResult r = run_bug(s, {Decimal(11), Decimal(8)}, {Decimal::parse("10.5"), Decimal::parse("5.5")},
+                              {BugAlgorithm::bug2, FollowSide::left});
+  ASSERT_EQ(r.status, PathStatus::found) << r.reason;
+  ASSERT_EQ(r.crossings.size(), 1u);
+  EXPECT_EQ(r.crossings[0], 2);
+  EXPECT_TRUE(r.bound_holds) << r.length << " > " << r.bound;
+}
+
+TEST(Bug, DoesNotSqueezeThroughAPinchPointWhereTheVisibilityGraphDoes) {
+  // O6's corner (4, 5) lies on O5's edge: the free region's two parts meet only there. The
+  // visibility graph passes through the point; Bug keeps to its free wedge and reports no path
+  // (its guarantee is for boundaries that are simple curves: see docs/cspace-bug.md).
+  const Scene s = parse_scene(
+      "bounds 0 0 12 12\nrect O0 4 0 3 4\nobstacle O1 1 1 5 1 5 3 4 3 4 2 1 2\n"
+      "obstacle O5 2 2 5 2 5 6 4 6 4 3 2 3\nobstacle O6 0 5 4 5 0 6\n");
+  const ExactPoint2 start{Decimal(2), Decimal::parse("3.5")}, goal{Decimal::parse("9.5"), Decimal::parse("5.5")};
+  const ShortestPath graph = VisibilityGraph(s).shortest_path(start, goal);
+  ASSERT_EQ(graph.status, PathStatus::found);
+  EXPECT_NE(std::find(graph.points.begin(), graph.points.end(), Point2(4, 5)), graph.points.end());
+  for (BugAlgorithm a : {BugAlgorithm::bug1, BugAlgorithm::bug2}) {
+    EXPECT_EQ(run_bug(s, start, goal, {a, FollowSide::left}).status, PathStatus::no_path);
+  }
 }
 
 }  // namespace

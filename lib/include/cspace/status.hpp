@@ -16,7 +16,11 @@ namespace cspace {
 /// lower-case name (to_string()), which is what every app's `--json` prints under "status".
 enum class PathStatus {
   found,          ///< "found": a path from start to goal was returned
-  no_path,        ///< "no_path": start and goal are not connected (for Bug: the algorithm's proof)
+  /// "no_path": start and goal are not connected. For Bug, the algorithm's own proof, which
+  /// holds for the free region without its pinch points: a boundary-following robot keeps to
+  /// the free wedge it is in, so it does not cross a point where obstacles meet at a vertex
+  /// (the visibility graph does).
+  no_path,
   start_blocked,  ///< "start_blocked": the start is inside an obstacle (or its C-obstacle, or a blocked cell)
   goal_blocked,   ///< "goal_blocked": the goal is
   start_outside,  ///< "start_outside": the start is outside the bounds, enclosures or grid

@@ -107,14 +107,20 @@ class Run {
   }
 
   // n_i: how often the m-line passes between the free region and obstacle i's outside.
+  // Start and goal are free, so an m-line whose first or last piece runs through an obstacle
+  // crosses its boundary there too (a goal on an obstacle's edge, reached from inside it).
   void count_crossings() {
     const std::vector<CPoint> pts = w_.breakpoints(start_, goal_);
     auto outside = [&](std::size_t k) { return !w_.contains(CGAL::midpoint(pts[k], pts[k + 1])); };
-    for (std::size_t k = 1; k + 1 < pts.size(); ++k) {
-      if (outside(k - 1) == outside(k)) continue;
-      const std::vector<Wedge> ws = w_.wedges(pts[k]);
+    auto count_at = [&](const CPoint& p) {
+      const std::vector<Wedge> ws = w_.wedges(p);
       if (!ws.empty()) ++crossings_[w_.rings()[ws.front().ring].obstacle];
+    };
+    for (std::size_t k = 1; k + 1 < pts.size(); ++k) {
+      if (outside(k - 1) != outside(k)) count_at(pts[k]);
     }
+    if (pts.size() >= 2 && outside(0)) count_at(pts.front());
+    if (pts.size() >= 2 && outside(pts.size() - 2)) count_at(pts.back());
   }
 
   // Straight towards the goal from q: the point where the robot first meets the outside of the
