@@ -80,14 +80,17 @@ TEST(Scene, ReadersAndValidateRefuseTheSameNamesWithTheSameWords) {
   // (name, what is wrong with it): control bytes, bytes that are not UTF-8, overlong and
   // surrogate encodings, Unicode spaces; good non-ASCII names pass both.
   const std::pair<std::string, std::string> bad[] = {
-      {"bad\x01name", "has a control or space character at byte 4"},
-      {"del\x7f", "has a control or space character at byte 4"},
+      {"bad\x01name", "has a control, space or invisible character at byte 4"},
+      {"del\x7f", "has a control, space or invisible character at byte 4"},
       {"caf\xe9", "is not valid UTF-8 at byte 4"},
       {"over\xc0\xaf", "is not valid UTF-8 at byte 5"},
       {"sur\xed\xa0\x80", "is not valid UTF-8 at byte 4"},
       {"cut\xe6\x97", "is not valid UTF-8 at byte 4"},
-      {"c1\xc2\x85", "has a control or space character at byte 3"},
-      {"nbsp\xc2\xa0x", "has a control or space character at byte 5"},
+      {"c1\xc2\x85", "has a control, space or invisible character at byte 3"},
+      {"nbsp\xc2\xa0x", "has a control, space or invisible character at byte 5"},
+      {"wide\xe3\x80\x80space", "has a control, space or invisible character at byte 5"},  // U+3000
+      {"zero\xe2\x80\x8bwidth", "has a control, space or invisible character at byte 5"},  // U+200B
+      {"bom\xef\xbb\xbfin", "has a control, space or invisible character at byte 4"},      // U+FEFF
   };
   for (const auto& [name, problem] : bad) {
     std::string from_reader;

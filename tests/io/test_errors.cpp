@@ -68,7 +68,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"rect_corner_beyond_range", S, "rect R 0 9e99 1 9e99\n", 1, 17,
                  "rectangle 'R' reaches y = 1.8e100, beyond the coordinate range ±1e100"},
         BadInput{"name_control_byte", S, "rect b\x01 0 0 1 1\n", 1, 6,
-                 "obstacle name 'b\\x01' has a control or space character at byte 2"},
+                 "obstacle name 'b\\x01' has a control, space or invisible character at byte 2"},
         BadInput{"beyond_coordinate_range_wkt", W, "POLYGON ((0 0, -1.1e100 0, 1 1, 0 0))\n", 1, 16,
                  "'-1.1e100' is too large"},
         BadInput{"two_vertices", S, "obstacle A 0 0 1 1\n", 1, 10,

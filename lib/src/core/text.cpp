@@ -49,10 +49,15 @@ std::string name_problem(std::string_view name) {
     const CodePoint c = decode_utf8(name, i);
     const std::string at = " at byte " + std::to_string(i + 1);
     if (c.length == 0) return "is not valid UTF-8" + at;
-    if (c.value <= 0x20 || c.value == 0x7F || (c.value >= 0x80 && c.value <= 0x9F) || c.value == 0x85 ||
-        c.value == 0xA0 || c.value == 0x2028 || c.value == 0x2029) {
-      return c.value == ' ' || c.value == '\t' ? "must not contain whitespace" : "has a control or space character" + at;
-    }
+    // Control characters (C0, DEL, C1), Unicode's White_Space, and the invisible format
+    // characters that look like nothing (zero-width space and joiners, word joiner, BOM).
+    const char32_t v = c.value;
+    const bool control = v < 0x20 || v == 0x7F || (v >= 0x80 && v <= 0x9F);
+    const bool space = v == 0x20 || v == 0xA0 || v == 0x1680 || (v >= 0x2000 && v <= 0x200A) || v == 0x2028 ||
+                       v == 0x2029 || v == 0x202F || v == 0x205F || v == 0x3000;
+    const bool invisible = (v >= 0x200B && v <= 0x200D) || v == 0x2060 || v == 0xFEFF;
+    if (v == ' ' || v == '\t') return "must not contain whitespace";
+    if (control || space || invisible) return "has a control, space or invisible character" + at;
     if (c.value == '#') return "must not contain '#' (it starts a comment)";
     i += c.length;
   }
