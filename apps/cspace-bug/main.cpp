@@ -157,7 +157,7 @@ int main(int argc, char** argv) {
   app.add_option("--algorithm", o.algorithm, "bug1 or bug2")->check(CLI::IsMember({"bug1", "bug2"}));
   app.add_option("--svg", o.svg, "draw obstacles, the m-line, the trace and the hit and leave points");
   auto* compare = app.add_subcommand("compare", "run Bug 1 and Bug 2 on the same problem and print them side by side");
-  compare->add_option("SCENE", c.scene, "scene file (.scene, .wkt or .poly)")->required();
+  compare->add_option("SCENE", c.scene, "scene file (.scene, .wkt or .poly); may also stand before 'compare'");
   compare->add_option("--svg", c.svg, "draw both traces (Bug 1, then Bug 2) to this SVG file");
   compare->fallthrough();  // --json, --right, --start, --goal after `compare` belong to the main command
   app.require_subcommand(0, 1);
@@ -165,8 +165,14 @@ int main(int argc, char** argv) {
   return cspace::apps::run(app, argc, argv, [&] {
     const bool comparing = compare->parsed();
     if (comparing) {
-      if (!o.scene.empty()) throw CLI::ParseError("give the scene after 'compare', not before it", cspace::apps::kExitBadUsage);
-      o.scene = c.scene;
+      auto usage = [](const std::string& message) {
+        std::cerr << "cspace-bug: " << message << "\nRun with --help for more information.\n";
+        return cspace::apps::kExitBadUsage;
+      };
+      if (app.count("--algorithm") > 0) return usage("compare runs both algorithms: --algorithm does not apply");
+      if (!o.scene.empty() && !c.scene.empty()) return usage("give one scene, before or after 'compare'");
+      if (o.scene.empty() && c.scene.empty()) return usage("compare needs a SCENE");
+      if (o.scene.empty()) o.scene = c.scene;
     } else if (o.scene.empty()) {
       std::cerr << "cspace-bug: SCENE is required\nRun with --help for more information.\n";
       return cspace::apps::kExitBadUsage;

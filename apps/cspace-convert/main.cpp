@@ -34,12 +34,11 @@ int main(int argc, char** argv) {
     const std::string text = text_wanted ? cspace::format(scene, *out_format) : std::string();
     const std::string picture = svg.empty() ? std::string() : cspace::draw_scene(scene).str();
 
-    if (!output.empty()) {
-      cspace::write_file_atomically(output, text);
-    } else if (text_wanted) {
-      std::cout << text;
-    }
-    if (!svg.empty()) cspace::write_file_atomically(svg, picture);
+    std::vector<std::pair<std::string, std::string_view>> files;
+    if (!output.empty()) files.emplace_back(output, text);
+    if (!svg.empty()) files.emplace_back(svg, picture);
+    cspace::write_files_atomically(files);  // all or none
+    if (output.empty() && text_wanted) std::cout << text;
     return 0;
   });
 }

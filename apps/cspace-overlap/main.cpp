@@ -252,8 +252,10 @@ int main(int argc, char** argv) {
                                     : table(scene, scene_path, robot, analysis, seconds);
     const std::string svg = svg_path.empty() ? std::string() : picture(scene, analysis);
     const std::string cobstacles = wkt_path.empty() ? std::string() : wkt(scene, analysis);
-    if (!svg_path.empty()) write_file_atomically(svg_path, svg);
-    if (!wkt_path.empty()) write_file_atomically(wkt_path, cobstacles);
+    std::vector<std::pair<std::string, std::string_view>> files;
+    if (!svg_path.empty()) files.emplace_back(svg_path, svg);
+    if (!wkt_path.empty()) files.emplace_back(wkt_path, cobstacles);
+    write_files_atomically(files);  // all or none
     std::cout << report;
     return 0;
   });

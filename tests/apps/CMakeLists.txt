@@ -50,6 +50,8 @@ cspace_app_test(overlap.json --exit 0 --stdout "\"closed_passages\": 1" --stdout
   -- ${OVERLAP} ${DATA}/narrow-gap.scene --json)
 cspace_app_test(overlap.svg_and_wkt --exit 0 --xml gap.svg --exists gap.wkt
   -- ${OVERLAP} ${DATA}/narrow-gap.scene --svg gap.svg --wkt gap.wkt)
+cspace_app_test(overlap.second_output_fails --exit 1 --empty-stdout --absent ok.svg --stderr "cannot write /nonexistent-dir/x.wkt"
+  -- ${OVERLAP} ${DATA}/passages.scene --svg ok.svg --wkt /nonexistent-dir/x.wkt)
 cspace_app_test(overlap.theta_and_thetas --exit 2 --empty-stdout -- ${OVERLAP} ${DATA}/env1.scene --theta 5 --thetas 4)
 cspace_app_test(overlap.robot_and_rect --exit 2 --empty-stdout
   -- ${OVERLAP} ${DATA}/env1.scene --robot ${DATA}/robots/box.scene --robot-rect 1 1)
@@ -143,6 +145,9 @@ cspace_app_test(overlap.scene_headings --exit 0 --stdout "headings (degrees): 0 
 # compare is a real subcommand: the main command's options go before or after it.
 cspace_app_test(bug.json_before_compare --exit 0 --stdout "\"bug2\":" --stdout "\"status\": \"found\""
   -- ${BUG} --json compare ${DATA}/bug-u.scene)
+cspace_app_test(bug.scene_before_compare --exit 0 --stdout "shorter: Bug 2" -- ${BUG} ${DATA}/bug-u.scene compare)
+cspace_app_test(bug.compare_refuses_algorithm --exit 2 --empty-stdout --stderr "compare runs both algorithms"
+  -- ${BUG} compare ${DATA}/bug-u.scene --algorithm bug1)
 cspace_app_test(bug.compare_svg --exit 0 --xml both.svg --stdout "shorter:" -- ${BUG} compare ${DATA}/bug-u.scene --svg both.svg)
 cspace_app_test(bug.scene_robot_noted --exit 0 --stderr "the scene's robot 'box' is not used"
   -- ${BUG} ${DATA}/narrow-gap.scene)

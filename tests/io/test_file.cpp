@@ -10,6 +10,7 @@
 #include <thread>
 
 #include <sys/stat.h>
+#include <unistd.h>
 
 namespace cspace {
 namespace {
@@ -57,6 +58,53 @@ TEST(WriteFile, ThreadsWriteAtOnceAndLeaveNoTemporaryFiles) {
   const std::string shared = read_text_file((dir / "shared.txt").string());
   EXPECT_TRUE(shared == "writer 0\n" || shared == "writer 1\n") << shared;  // whole, never mixed
   EXPECT_THROW(write_file_atomically((dir / "no-such-folder" / "x.txt").string(), "x"), Error);
+}
+
+TEST(WriteFile, ExistingFilesLinksDevicesAndLongNames) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fresh_folder("kinds");
+  // An existing file keeps its permissions.
+  const std::string secret = (dir / "secret.txt").string();
+  write_file_atomically(secret, "one\n");
+  ASSERT_EQ(::chmod(secret.c_str(), 0600), 0);
+  write_file_atomically(secret, "two\n");
+  struct stat info {};
+  ASSERT_EQ(::stat(secret.c_str(), &info), 0);
+  EXPECT_EQ(info.st_mode & 0777, 0600u);
+  EXPECT_EQ(read_text_file(secret), "two\n");
+  // A read-only file is refused (root may write anything, so only checked for other users).
+  if (::geteuid() != 0) {
+    ASSERT_EQ(::chmod(secret.c_str(), 0444), 0);
+    EXPECT_THROW(write_file_atomically(secret, "three\n"), Error);
+    EXPECT_EQ(read_text_file(secret), "two\n");
+  }
+  // A symbolic link is followed: the link stays, the file it names changes.
+  const fs::path real = dir / "real.scene", link = dir / "link.scene";
+  write_file_atomically(real.string(), "old\n");
+  fs::create_symlink(real.filename(), link);
+  write_file_atomically(link.string(), "new\n");
+  EXPECT_TRUE(fs::is_symlink(fs::symlink_status(link)));
+  EXPECT_EQ(read_text_file(real.string()), "new\n");
+  // A device is written in place, not replaced by a regular file.
+  write_file_atomically("/dev/null", "discarded\n");
+  EXPECT_TRUE(fs::is_character_file("/dev/null"));
+  // A name as long as names go: the temporary file's name does not grow with it.
+  const std::string long_name = (dir / (std::string(245, 'a') + ".scene")).string();
+  write_file_atomically(long_name, "x\n");
+  EXPECT_EQ(read_text_file(long_name), "x\n");
+  EXPECT_THROW(write_file_atomically(dir.string(), "x"), Error);  // a folder
+}
+
+TEST(WriteFile, SeveralFilesAreWrittenAllOrNone) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fresh_folder("batch");
+  const std::string a = (dir / "a.svg").string(), b = (dir / "missing" / "b.wkt").string();
+  EXPECT_THROW(write_files_atomically({{a, "first"}, {b, "second"}}), Error);
+  EXPECT_FALSE(fs::exists(a));  // the first was not written either
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 0);  // no temporary left
+  write_files_atomically({{a, "first"}, {(dir / "c.wkt").string(), "second"}});
+  EXPECT_EQ(read_text_file(a), "first");
+  EXPECT_EQ(read_text_file((dir / "c.wkt").string()), "second");
 }
 
 }  // namespace

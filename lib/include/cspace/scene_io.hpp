@@ -10,6 +10,8 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
+#include <vector>
 
 namespace cspace {
 
@@ -61,9 +63,16 @@ CSPACE_EXPORT std::string format(const Scene& scene, SceneFormat format);
 /// Reads a whole file. ParseError at 1:1 when it cannot be opened or read.
 CSPACE_EXPORT std::string read_text_file(const std::string& path);
 /// Writes `content` to `path` through a temporary file in the same folder renamed into place,
-/// so `path` is either left as it was or holds all of `content`. The file gets mode 0666 less
-/// the process's umask, like any new file; the umask is never changed. Safe to call from
-/// several threads at once. Throws Error on failure.
+/// so `path` is either left as it was or holds all of `content`. A new file gets mode 0666 less
+/// the process's umask (the umask is never changed); an existing file keeps its mode, and one
+/// that is not writable is refused. A symbolic link is followed (the file it names is written);
+/// a device or pipe (`/dev/stdout`) is written in place. Safe to call from several threads at
+/// once. Throws Error ("cannot write PATH: REASON") on failure.
 CSPACE_EXPORT void write_file_atomically(const std::string& path, std::string_view content);
+
+/// Writes several files as write_file_atomically() does, all or nothing: every temporary file is
+/// written before any target is replaced, so when one cannot be written none is changed (short
+/// of a failing rename, which leaves the ones before it replaced).
+CSPACE_EXPORT void write_files_atomically(const std::vector<std::pair<std::string, std::string_view>>& files);
 
 }  // namespace cspace
