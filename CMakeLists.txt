@@ -10,6 +10,13 @@ else()
   set(CSPACE_TOP_LEVEL OFF)
 endif()
 
+# A plain `cmake -S . -B build` builds optimised code: Release unless a build type is given
+# (single-configuration generators only, and only when cspace is the top-level project).
+if(CSPACE_TOP_LEVEL AND NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type (default Release)" FORCE)
+  set_property(CACHE CMAKE_BUILD_TYPE PROPERTY STRINGS Debug Release RelWithDebInfo MinSizeRel)
+endif()
+
 option(CSPACE_BUILD_TESTS "Build the cspace test suite" ${CSPACE_TOP_LEVEL})
 option(CSPACE_BUILD_APPS "Build the cspace command-line apps" ${CSPACE_TOP_LEVEL})
 option(CSPACE_BUILD_BENCHMARKS "Build the Google Benchmark programs" ${CSPACE_TOP_LEVEL})

@@ -23,4 +23,9 @@ add_executable(cspace-bug cspace-bug/main.cpp)
 target_link_libraries(cspace-bug PRIVATE cspace::cspace CLI11::CLI11 nlohmann_json::nlohmann_json)
 cspace_set_warnings(cspace-bug)
 
+# Installed apps find the installed library through a run path relative to themselves
+# (bin/../lib), so they start from any prefix without LD_LIBRARY_PATH.
+set(CSPACE_APPS cspace-convert cspace-overlap visgraph cspace-grid cspace-bug)
+file(RELATIVE_PATH cspace_bin_to_lib "/prefix/${CMAKE_INSTALL_BINDIR}" "/prefix/${CMAKE_INSTALL_LIBDIR}")
+set_target_properties(${CSPACE_APPS} PROPERTIES INSTALL_RPATH "$ORIGIN/${cspace_bin_to_lib}")
 install(TARGETS cspace-convert cspace-overlap visgraph cspace-grid cspace-bug RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -4,7 +4,7 @@ find_package(CGAL REQUIRED)
 find_package(Boost 1.74 REQUIRED)
 find_package(PkgConfig REQUIRED)
 find_package(Threads REQUIRED)
-pkg_check_modules(GMPXX REQUIRED IMPORTED_TARGET gmpxx)
+pkg_check_modules(GMPXX REQUIRED IMPORTED_TARGET gmpxx mpfr)
 
 # The sources compile once into an object library: the shared library is made of it, and the
 # tests of private modules (tests/internal/) link the same objects directly.

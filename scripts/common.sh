@@ -3,14 +3,16 @@
 CSPACE_ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 export CCACHE_DIR=${CCACHE_DIR:-$HOME/.cache/ccache}
 
-# cspace_build BUILD_DIR [CMAKE_ARGS...]: configure (once) and build with ccache and -j2.
+# cspace_build BUILD_DIR [CMAKE_ARGS...]: configure (once) and build with ccache and -j2;
+# everything, or only the targets named in CSPACE_TARGETS (space-separated).
 cspace_build() {
   local dir=$1
   shift
   cmake -S "$CSPACE_ROOT" -B "$dir" -DCMAKE_BUILD_TYPE="${CSPACE_BUILD_TYPE:-RelWithDebInfo}" \
     -DCMAKE_CXX_COMPILER_LAUNCHER=ccache "$@" >"$dir.configure.log" 2>&1 ||
-    { cat "$dir.configure.log"; return 1; }
-  cmake --build "$dir" -j2
+    { cat "$dir.configure.log" >&2; return 1; }
+  # shellcheck disable=SC2086 # CSPACE_TARGETS is a list of target names
+  cmake --build "$dir" -j2 ${CSPACE_TARGETS:+--target $CSPACE_TARGETS}
 }
 
 # cspace_build_sanitized: clang with AddressSanitizer and UndefinedBehaviorSanitizer (and the

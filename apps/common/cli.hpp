@@ -1,15 +1,29 @@
 // SPDX-License-Identifier: MIT
 // Shared by the apps: argument parsing and the exit-code contract (0 ok, 1 bad input,
-// 2 bad usage), so every app answers the same way.
+// 2 bad usage, 3 internal error), with one error format, so every app answers the same way:
+//   FILE:LINE:COL: error: MESSAGE   for a problem in a file (what cspace::ParseError says)
+//   APP: error: MESSAGE             for everything else (command-line values, writing files)
+// and every usage error is followed by "Run with --help for more information."
 #pragma once
 
 #include <cspace/error.hpp>
+#include <cspace/scene.hpp>
+#include <cspace/status.hpp>
 
 #include <CLI/CLI.hpp>
 
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
 #include <exception>
 #include <functional>
+#include <initializer_list>
 #include <iostream>
+#include <optional>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
 
 namespace cspace::apps {
 
@@ -20,15 +34,123 @@ inline constexpr int kExitBadUsage = 2;
 /// Exit status for an internal error (a bug in cspace, never the input's fault).
 inline constexpr int kExitInternalError = 3;
 
+/// A usage problem found after parsing (a missing start, options that do not go together):
+/// reported as `APP: error: MESSAGE` with the --help hint, exit status 2.
+class UsageError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 /// Makes `--help` show every option's default value (call before adding options; subcommands
 /// made afterwards inherit it).
 inline void show_defaults(CLI::App& app) { app.option_defaults()->always_capture_default(); }
 
+/// "1 pair", "3 pairs".
+inline std::string count(std::size_t n, const char* one, const char* many) {
+  return std::to_string(n) + " " + (n == 1 ? one : many);
+}
+
+/// "a, b or c".
+inline std::string either(const std::vector<std::string>& names, const char* last = " or ") {
+  std::string out;
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    if (i > 0) out += i + 1 == names.size() ? last : ", ";
+    out += names[i];
+  }
+  return out;
+}
+
+/// A CLI11 validator: the text is a whole number in [lo, hi] ("'four' is not a whole number").
+inline CLI::Validator whole_number(long lo, long hi) {
+  return CLI::Validator(
+      [lo, hi](std::string& text) -> std::string {
+        char* end = nullptr;
+        errno = 0;
+        const long v = std::strtol(text.c_str(), &end, 10);
+        if (text.empty() || *end != '\0' || errno == ERANGE) return "'" + text + "' is not a whole number";
+        if (v < lo || v > hi) return "must be from " + std::to_string(lo) + " to " + std::to_string(hi) + ", got " + text;
+        return {};
+      },
+      "INT");
+}
+
+/// A CLI11 validator: the text is a finite number of at least `lo` ("'abc' is not a number").
+inline CLI::Validator real_number(double lo = -HUGE_VAL) {
+  return CLI::Validator(
+      [lo](std::string& text) -> std::string {
+        char* end = nullptr;
+        const double v = std::strtod(text.c_str(), &end);
+        if (text.empty() || *end != '\0' || !std::isfinite(v)) return "'" + text + "' is not a number";
+        if (v < lo) {
+          std::ostringstream bound;
+          bound << lo;
+          return "must be at least " + bound.str() + ", got " + text;
+        }
+        return {};
+      },
+      "NUMBER");
+}
+
+/// A CLI11 validator: the text is one of `names` ("'fast' is not one of naive, sweep, reduced").
+inline CLI::Validator one_of(std::vector<std::string> names) {
+  return CLI::Validator(
+      [names](std::string& text) -> std::string {
+        for (const std::string& n : names) {
+          if (text == n) return {};
+        }
+        return "'" + text + "' is not one of " + either(names, ", ");
+      },
+      "{" + either(names, ",") + "}");
+}
+
+namespace detail {
+
+// CLI11's message, rephrased where it misleads: an unknown subcommand names the known ones, and
+// unexpected arguments say which kind they are.
+inline std::string usage_message(const CLI::App& app, int argc, char** argv, const CLI::ParseError& e) {
+  const std::vector<const CLI::App*> subs = app.get_subcommands([](const CLI::App*) { return true; });
+  if (!subs.empty() && app.get_require_subcommand_min() > 0) {
+    bool any_parsed = false;
+    std::vector<std::string> known;
+    for (const CLI::App* s : subs) {
+      any_parsed = any_parsed || s->parsed();
+      known.push_back(s->get_name());
+    }
+    if (!any_parsed) {
+      // The first word that is not an option (nor an option's value we can recognise).
+      for (int i = 1; i < argc; ++i) {
+        const std::string word = argv[i];
+        if (word.empty() || word[0] == '-') continue;
+        return "unknown subcommand '" + word + "': the subcommands are " + either(known, " and ");
+      }
+      if (std::string(e.what()).find("subcommand") != std::string::npos) {
+        return "a subcommand is required: " + either(known);
+      }
+    }
+  }
+  std::string what = e.what();
+  for (const char* prefix : {"The following argument was not expected: ", "The following arguments were not expected: "}) {
+    if (what.rfind(prefix, 0) == 0) {
+      const std::string rest = what.substr(std::string(prefix).size());
+      return (rest.rfind("-", 0) == 0 ? "unknown option or extra argument: " : "unexpected argument: ") + rest;
+    }
+  }
+  return what;
+}
+
+}  // namespace detail
+
 /// Parses the command line, then runs `body`. `--help` prints help and returns 0; a usage
-/// error prints CLI11's message and returns 2; a cspace::Error prints `what()` on stderr and
-/// returns 1; a cspace::InternalError prints it and returns 3. Output files are written by
-/// `body` only after all work succeeded.
+/// error (CLI11's or a UsageError) prints `APP: error: …` and the --help hint and returns 2; a
+/// cspace::ParseError prints `FILE:LINE:COL: error: …`, another cspace::Error `APP: error: …`,
+/// and both return 1; a cspace::InternalError prints `APP: internal error: …` and returns 3.
+/// Output files are written by `body` only after all work succeeded.
 inline int run(CLI::App& app, int argc, char** argv, const std::function<int()>& body) {
+  const std::string name = app.get_name();
+  auto usage = [&](const std::string& message) {
+    std::cerr << name << ": error: " << message << "\nRun with --help for more information.\n";
+    return kExitBadUsage;
+  };
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -36,21 +158,36 @@ inline int run(CLI::App& app, int argc, char** argv, const std::function<int()>&
   } catch (const CLI::CallForAllHelp& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    app.exit(e);  // CLI11's message and its "Run with --help for more information."
-    return kExitBadUsage;
+    return usage(detail::usage_message(app, argc, argv, e));
   }
   try {
     return body();
-  } catch (const cspace::Error& e) {
+  } catch (const UsageError& e) {
+    return usage(e.what());
+  } catch (const cspace::ParseError& e) {
     std::cerr << e.what() << '\n';
+    return kExitBadInput;
+  } catch (const cspace::Error& e) {
+    std::cerr << name << ": error: " << e.what() << '\n';
     return kExitBadInput;
   } catch (const std::bad_alloc&) {
-    std::cerr << "error: out of memory\n";
+    std::cerr << name << ": error: out of memory\n";
     return kExitBadInput;
   } catch (const cspace::InternalError& e) {
-    std::cerr << e.what() << '\n';
+    std::cerr << name << ": internal error: " << e.what() << '\n';
     return kExitInternalError;
   }
+}
+
+/// Throws the error for a start or goal a planner refused (status start_blocked, start_outside,
+/// goal_blocked or goal_outside): at the scene file's `start`/`goal` line when the file gave
+/// it, else as the command-line option's (`--start (3.5, 5) is inside obstacle 'A'`).
+[[noreturn]] inline void placement_refused(PathStatus status, const std::string& reason, const Scene& scene) {
+  const bool start = status == PathStatus::start_blocked || status == PathStatus::start_outside;
+  const std::optional<Placement>& p = start ? scene.start : scene.goal;
+  if (p && p->source.known()) throw ParseError(p->source.path, p->source.line, p->source.column, reason);
+  const bool named = reason.rfind(start ? "start " : "goal ", 0) == 0;
+  throw Error(named ? "--" + reason : reason);
 }
 
 }  // namespace cspace::apps

@@ -1,10 +1,15 @@
 // SPDX-License-Identifier: MIT
-// Number formatting shared by the apps.
+// Number formatting shared by the apps. One rule for every number an app prints as text:
+// the shortest text that reads back as the same double (coordinates, lengths, areas, costs,
+// bounds, degrees); measured times are first rounded to the microsecond and shown in
+// milliseconds by the same rule ("1.234 ms"). The values themselves are the doubles nearest the
+// exact results (the library rounds exact values to nearest before they reach an app).
 #pragma once
 
 #include <cspace/exact.hpp>
 
 #include <charconv>
+#include <cmath>
 #include <string>
 
 namespace cspace::apps {
@@ -20,6 +25,11 @@ inline std::string shortest(double v) {
   const auto result = plain ? std::to_chars(buf, buf + sizeof buf, v, std::chars_format::fixed)
                             : std::to_chars(buf, buf + sizeof buf, v, std::chars_format::scientific);
   return std::string(buf, result.ptr);
+}
+
+/// A measured time in seconds as milliseconds, rounded to the microsecond: "12.345 ms".
+inline std::string milliseconds(double seconds) {
+  return shortest(std::round(seconds * 1e6) / 1e3) + " ms";
 }
 
 /// "(x, y)" with shortest().

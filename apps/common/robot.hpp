@@ -97,13 +97,16 @@ inline ChosenRobot choose_robot(const Scene& scene, const RobotOptions& o) {
 
 /// The heading (degrees) an app that plans at one fixed heading uses: `--theta` when given,
 /// else the scene's start heading (which the goal's must equal: a translating robot cannot
-/// turn on the way), else 0.
-inline double one_heading(const Scene& scene, const std::optional<double>& theta, const char* app) {
+/// turn on the way; an error at the goal's line otherwise), else 0.
+inline double one_heading(const Scene& scene, const std::optional<double>& theta) {
   if (theta) return *theta;
   if (scene.start && scene.goal && scene.start->theta_degrees != scene.goal->theta_degrees) {
-    throw Error(std::string(app) + ": error: the scene's start heading (" + scene.start->theta_degrees.to_string() +
-                ") and goal heading (" + scene.goal->theta_degrees.to_string() +
-                ") differ, and the robot only translates: give --theta DEG");
+    const std::string message = "the scene's start heading (" + scene.start->theta_degrees.to_string() +
+                                ") and goal heading (" + scene.goal->theta_degrees.to_string() +
+                                ") differ, and the robot only translates: give --theta DEG";
+    const SourceLocation& at = scene.goal->source;
+    if (at.known()) throw ParseError(at.path, at.line, at.column, message);
+    throw Error(message);
   }
   if (scene.start) return scene.start->theta_degrees.to_double();
   if (scene.goal) return scene.goal->theta_degrees.to_double();

@@ -5,15 +5,39 @@
 #include "../common/cli.hpp"
 
 #include <iostream>
+#include <string>
+#include <vector>
+
+namespace {
+
+// Says on stderr what the output format cannot carry of this scene (nothing for .scene).
+void note_dropped(const cspace::Scene& scene, cspace::SceneFormat format) {
+  if (format == cspace::SceneFormat::scene) return;
+  std::vector<std::string> lost;
+  const bool wkt = format == cspace::SceneFormat::wkt;
+  if (wkt && scene.bounds) lost.push_back("the bounds");
+  if (wkt && !scene.enclosures.empty()) lost.push_back("the enclosures");
+  if (scene.robot) lost.push_back("the robot");
+  if (scene.start) lost.push_back("the start");
+  if (scene.goal) lost.push_back("the goal");
+  if (!scene.obstacles.empty()) lost.push_back(wkt ? "the obstacle names (they become P1, P2, ...)" : "the obstacle names (they become O1, O2, ...)");
+  if (lost.empty()) return;
+  std::cerr << "cspace-convert: note: " << (wkt ? "WKT" : ".poly") << " cannot hold " << cspace::apps::either(lost, " and ")
+            << "; they are left out\n";
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{
       "Convert a scene between the .scene, .wkt and .poly formats, and draw it as SVG.\n"
       "The converted text goes to -o FILE, or to standard output when no -o and no --svg is given\n"
-      "(or when --to is given without -o). Nothing is written when the input has an error."};
+      "(or when --to is given without -o). Nothing is written when the input has an error.\n"
+      "WKT holds obstacles only: bounds, start, goal, robot and names are dropped (said on stderr).",
+      "cspace-convert"};
   cspace::apps::show_defaults(app);
   std::string input, from, to, output, svg;
-  const auto formats = CLI::IsMember({"scene", "wkt", "poly"});
+  const CLI::Validator formats = cspace::apps::one_of({"scene", "wkt", "poly"});
   app.add_option("IN", input, "input file (.scene, .wkt or .poly)")->required();
   app.add_option("--from", from, "input format (default: from the extension)")->check(formats);
   app.add_option("--to", to, "output format (default: from -o's extension, else scene)")
@@ -26,13 +50,27 @@ int main(int argc, char** argv) {
     const cspace::Scene scene = cspace::read_scene_file(input, in_format);
 
     std::optional<cspace::SceneFormat> out_format = cspace::format_from_name(to);
-    if (!out_format && !output.empty()) out_format = cspace::format_from_path(output);
+    if (!out_format && !output.empty()) {
+      out_format = cspace::format_from_path(output);
+      if (!out_format) {
+        throw cspace::apps::UsageError("cannot tell the output format of '" + output +
+                                       "' from its extension: name it .scene, .wkt or .poly, or give --to");
+      }
+    }
     if (!out_format) out_format = cspace::SceneFormat::scene;
     const bool text_wanted = !output.empty() || !to.empty() || svg.empty();
 
     // Everything is produced before anything is written.
     const std::string text = text_wanted ? cspace::format(scene, *out_format) : std::string();
-    const std::string picture = svg.empty() ? std::string() : cspace::draw_scene(scene).str();
+    std::string picture;
+    if (!svg.empty()) {
+      cspace::SvgCanvas canvas = cspace::draw_scene(scene);
+      canvas.title("cspace-convert: " + input + " (" + cspace::apps::count(scene.obstacles.size(), "obstacle", "obstacles") +
+                   (scene.robot && !scene.robot->is_point() ? ", robot " + scene.robot->name : std::string()) + ")");
+      picture = canvas.str();
+    }
+
+    if (text_wanted) note_dropped(scene, *out_format);
 
     std::vector<std::pair<std::string, std::string_view>> files;
     if (!output.empty()) files.emplace_back(output, text);

@@ -3,6 +3,7 @@
 #include <cspace/cspace.hpp>
 
 #include "../common/cli.hpp"
+#include "../common/format.hpp"
 #include "../common/robot.hpp"
 
 #include <nlohmann/json.hpp>
@@ -30,16 +31,16 @@ void add_map_options(CLI::App& sub, MapOptions& o, bool with_moves) {
   sub.add_option("--cell", o.cell, "cell size for rasterising a .scene (exact decimal)")
       ->check(cspace::apps::positive_decimal());
   if (!with_moves) return;
-  sub.add_option("--connectivity", o.connectivity, "4 or 8")->check(CLI::IsMember({4, 8}));
+  sub.add_option("--connectivity", o.connectivity, "4 or 8")->check(cspace::apps::one_of({"4", "8"}));
   sub.add_option("--cost", o.cost, "uniform (every move 1) or octile (diagonals sqrt 2)")
-      ->check(CLI::IsMember({"uniform", "octile"}));
+      ->check(cspace::apps::one_of({"uniform", "octile"}));
   sub.add_flag("--corner-cutting", o.corner_cutting, "allow diagonals past a blocked side cell");
 }
 
 GridMap load_map(const MapOptions& o) {
   // .scene, .wkt and .poly are scenes to rasterise; everything else is a grid file.
   if (format_from_path(o.path)) {
-    if (o.cell.empty()) throw InvalidArgument("rasterising " + o.path + " needs --cell SIZE");
+    if (o.cell.empty()) throw cspace::apps::UsageError("rasterising " + o.path + " needs --cell SIZE");
     const Scene scene = read_scene_file(o.path);
     cspace::apps::note_point_only(scene, "cspace-grid");
     return GridMap::rasterize(scene, Decimal::parse(o.cell));
@@ -53,10 +54,29 @@ Cell cell_option(const std::vector<int>& xy) { return {xy.at(0), xy.at(1)}; }
 
 std::string cell_text(const Cell& c) { return "(" + std::to_string(c.x) + ", " + std::to_string(c.y) + ")"; }
 
-std::string number(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
+std::string number(double v) { return cspace::apps::shortest(v); }
+
+// A CLI11 validator: the text names a heuristic (Heuristic::parse's grammar).
+CLI::Validator heuristic_name() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        try {
+          Heuristic::parse(text);
+          return {};
+        } catch (const InvalidArgument& e) {
+          return e.what();
+        }
+      },
+      "HEURISTIC");
+}
+
+// The settings a search used, as the text output's second line.
+std::string settings_text(const GridMoves& m, const std::string& search, const std::string& heuristic, double weight) {
+  std::string out = std::to_string(m.connectivity) + "-connected, " + (m.octile ? "octile costs" : "uniform costs") +
+                    ", corner cutting " + (m.corner_cutting ? "on" : "off") + ", " + search;
+  if (search != "dijkstra") out += " with heuristic " + heuristic;
+  if (search == "wastar") out += ", weight " + number(weight);
+  return out;
 }
 
 // --- audit -------------------------------------------------------------------------------
@@ -90,7 +110,11 @@ int run_audit(const MapOptions& o, const std::vector<int>& goal_xy, const std::s
   std::snprintf(head, sizeof head, "%-28s %-8s %2s  %-3s %8s  %-3s %8s\n", "heuristic", "cost", "k", "adm", "cells",
                 "con", "moves");
   if (!json) {
-    out << "map: " << o.path << " (" << map.width() << " x " << map.height() << "), goal " << cell_text(goal) << "\n";
+    out << "map: " << o.path << " (" << map.width() << " x " << map.height() << "), goal " << cell_text(goal)
+        << ", corner cutting " << (o.corner_cutting ? "on" : "off") << "\n";
+    out << "columns: k = connectivity; adm = admissible (h <= h* at every cell), cells = cells where h > h*;\n"
+           "con = consistent (h(n) <= c(n, n') + h(n') on every move), moves = moves that break it;\n"
+           "worst h-h* = the cell where h exceeds the true cost-to-go h* most (or comes closest)\n";
     out << head;
   }
   for (const auto& [cost, moves] : cases) {
@@ -122,6 +146,11 @@ int run_scen(const std::string& scen_path, std::string map_path, const std::stri
     // The map the scenarios name, looked for beside the .scen file.
     const std::string named = scenarios.empty() ? std::string() : scenarios.front().map;
     map_path = (std::filesystem::path(scen_path).parent_path() / std::filesystem::path(named).filename()).string();
+    std::error_code ec;
+    if (!std::filesystem::exists(map_path, ec)) {
+      throw cspace::apps::UsageError("the scenarios' map '" + named + "' is not beside " + scen_path + " (looked for " +
+                                     map_path + "): give --map FILE");
+    }
   }
   const GridMap map = GridMap::read(map_path);
   check_scenarios(scenarios, map, scen_path, map_path);
@@ -155,12 +184,11 @@ int run_scen(const std::string& scen_path, std::string map_path, const std::stri
   } else {
     std::cout << "scenarios: " << scenarios.size() << " (" << scen_path << " on " << map_path << ", heuristic "
               << h.name() << ")\n";
+    std::cout << "rules: 8-connected, octile costs, no corner cutting (the benchmark's); optimal lengths match to 1e-4\n";
     std::cout << "solved: " << solved << "\nmismatches: " << mismatches.size() << "\n";
     for (const std::string& m : mismatches) std::cout << "  " << m << "\n";
-    char line[200];
-    std::snprintf(line, sizeof line, "expansions: %zu\ntime: %.3f ms\nexpansions per second: %.3g\n", expansions,
-                  seconds * 1e3, rate);
-    std::cout << line;
+    std::cout << "expansions: " << expansions << "\ntime: " << cspace::apps::milliseconds(seconds)
+              << "\nexpansions per second: " << number(std::round(rate)) << "\n";
   }
   return mismatches.empty() ? 0 : 1;
 }
@@ -168,7 +196,7 @@ int run_scen(const std::string& scen_path, std::string map_path, const std::stri
 // --- plan --------------------------------------------------------------------------------
 
 std::string picture(const GridMap& map, const GridSearch& engine, const GridPath& path, const Cell& start,
-                    const Cell& goal) {
+                    const Cell& goal, const std::string& title) {
   const double w = map.width(), h = map.height();
   SvgCanvas canvas(Box2{{0, 0}, {w, h}}, std::min(1200.0, std::max(400.0, 12.0 * w)));
   // Cell (x, y) spans [x, x+1] x [h-y-1, h-y] in the picture (row 0 at the top).
@@ -176,8 +204,11 @@ std::string picture(const GridMap& map, const GridSearch& engine, const GridPath
     const double y0 = h - y - 1;
     return std::vector<Point2>{{x, y0}, {x + 1.0, y0}, {x + 1.0, y0 + 1}, {double(x), y0 + 1}};
   };
+  canvas.title(title);
   const SvgStyle blocked{"#2c3e50", "none", 0.0, 1.0, ""};
   const SvgStyle expanded{"#f5b041", "none", 0.0, 0.45, ""};
+  canvas.legend(SvgSwatch::area, blocked, "blocked cell");
+  canvas.legend(SvgSwatch::area, expanded, "expanded cell (" + std::to_string(path.expansions) + ")");
   for (int y = 0; y < map.height(); ++y) {
     for (int x = 0; x < map.width(); ++x) {
       if (!map.free(x, y)) canvas.polygon(SvgLayer::obstacles, square(x, y), {}, blocked);
@@ -188,9 +219,17 @@ std::string picture(const GridMap& map, const GridSearch& engine, const GridPath
   auto centre = [&](const Cell& c) { return Point2(c.x + 0.5, h - c.y - 0.5); };
   std::vector<Point2> line;
   for (const Cell& c : path.cells) line.push_back(centre(c));
-  canvas.polyline(SvgLayer::paths, line, SvgStyle{"none", "#27ae60", 2.5, 1.0, ""});
-  canvas.marker(SvgLayer::markers, centre(start), 5.0, SvgStyle{"#27ae60", "white", 1.5, 1.0, ""}, "start");
-  canvas.marker(SvgLayer::markers, centre(goal), 5.0, SvgStyle{"#c0392b", "white", 1.5, 1.0, ""}, "goal");
+  const SvgStyle path_style{"none", "#27ae60", 2.5, 1.0, ""};
+  canvas.polyline(SvgLayer::paths, line, path_style);
+  canvas.legend(SvgSwatch::line, path_style,
+                path.status == PathStatus::found
+                    ? "path through cell centres, cost " + number(path.cost) + ", " + cspace::apps::count(path.cells.size(), "cell", "cells")
+                    : "no path: " + path.reason);
+  const SvgStyle start_style{"#27ae60", "white", 1.5, 1.0, ""}, goal_style{"#c0392b", "white", 1.5, 1.0, ""};
+  canvas.marker(SvgLayer::markers, centre(start), 5.0, start_style, "start");
+  canvas.marker(SvgLayer::markers, centre(goal), 5.0, goal_style, "goal");
+  canvas.legend(SvgSwatch::marker, start_style, "start " + cell_text(start));
+  canvas.legend(SvgSwatch::marker, goal_style, "goal " + cell_text(goal));
   return canvas.str();
 }
 
@@ -202,8 +241,10 @@ int run_plan(const MapOptions& o, const std::vector<int>& start_xy, const std::v
   const Heuristic h = Heuristic::parse(search == "dijkstra" ? "zero" : heuristic);
   const double used_weight = search == "wastar" ? weight : 1.0;
   const GridPath path = engine.search(start, goal, h, used_weight);
-  if (path.status != PathStatus::found && path.status != PathStatus::no_path) throw Error(path.reason);
-  const std::string picture_text = svg.empty() ? std::string() : picture(map, engine, path, start, goal);
+  if (path.status != PathStatus::found && path.status != PathStatus::no_path) throw Error("--" + path.reason);
+  const std::string picture_text =
+      svg.empty() ? std::string()
+                  : picture(map, engine, path, start, goal, "cspace-grid plan: " + o.path + ", " + settings_text(moves_of(o), search, h.name(), used_weight));
   std::ostringstream out;
   const bool found = path.status == PathStatus::found;
   if (json) {
@@ -217,14 +258,16 @@ int run_plan(const MapOptions& o, const std::vector<int>& start_xy, const std::v
         << "\n";
   } else {
     out << "map: " << o.path << " (" << map.width() << " x " << map.height() << ")\n";
+    out << "settings: " << settings_text(moves_of(o), search, h.name(), used_weight) << "\n";
+    out << "start " << cell_text(start) << ", goal " << cell_text(goal) << "\n";
     if (found) {
-      out << "cost: " << number(path.cost) << "\nlength: " << path.cells.size() << " cells\n";
+      out << "cost: " << number(path.cost) << "\nlength: " << cspace::apps::count(path.cells.size(), "cell", "cells") << "\npath:";
+      for (const Cell& c : path.cells) out << ' ' << cell_text(c);
+      out << "\n";
     } else {
-      out << "no path\n";
+      out << "no path: " << path.reason << "\n";
     }
-    char line[160];
-    std::snprintf(line, sizeof line, "expansions: %zu\ntime: %.3f ms\n", path.expansions, path.seconds * 1e3);
-    out << line;
+    out << "expansions: " << path.expansions << "\ntime: " << cspace::apps::milliseconds(path.seconds) << "\n";
   }
   if (!svg.empty()) write_file_atomically(svg, picture_text);
   std::cout << out.str();
@@ -235,7 +278,9 @@ int run_plan(const MapOptions& o, const std::vector<int>& start_xy, const std::v
 
 int main(int argc, char** argv) {
   CLI::App app{"Grid search on occupancy grids: plan a path, audit a heuristic against the true cost-to-go,\n"
-               "or run a MovingAI scenario file and check every optimal length."};
+               "or run a MovingAI scenario file and check every optimal length. Cells are (column, row),\n"
+               "row 0 at the top, as in MovingAI files.",
+               "cspace-grid"};
   cspace::apps::show_defaults(app);
   app.require_subcommand(1);
   MapOptions plan_map, audit_map;
@@ -247,25 +292,28 @@ int main(int argc, char** argv) {
 
   auto* plan = app.add_subcommand("plan", "shortest path on a grid");
   add_map_options(*plan, plan_map, true);
-  plan->add_option("--start", start_xy, "start cell (column, row from the top)")->expected(2)->required();
-  plan->add_option("--goal", goal_xy, "goal cell")->expected(2)->required();
-  plan->add_option("--heuristic", heuristic, "zero, manhattan, chebyshev, octile, euclidean, H/K, max(H1,H2)");
-  plan->add_option("--search", search, "astar, dijkstra or wastar")->check(CLI::IsMember({"astar", "dijkstra", "wastar"}));
-  plan->add_option("--weight", weight, "weight of weighted A* (>= 1)")->check(CLI::Range(1.0, 1e6));
+  const CLI::Validator cell_number = cspace::apps::whole_number(-1000000000, 1000000000);
+  plan->add_option("--start", start_xy, "start cell (column, row from the top)")->expected(2)->required()
+      ->type_name("X Y")->check(cell_number);
+  plan->add_option("--goal", goal_xy, "goal cell")->expected(2)->required()->type_name("X Y")->check(cell_number);
+  plan->add_option("--heuristic", heuristic, "zero, manhattan, chebyshev, octile, euclidean, H/K, max(H1,H2) (not used by dijkstra)")
+      ->check(heuristic_name());
+  plan->add_option("--search", search, "astar, dijkstra or wastar")->check(cspace::apps::one_of({"astar", "dijkstra", "wastar"}));
+  plan->add_option("--weight", weight, "weight of weighted A* (>= 1; used by wastar only)")->check(cspace::apps::real_number(1.0));
   plan->add_option("--svg", svg, "draw the map, expanded cells and the path");
   plan->add_flag("--json", json, "print JSON");
 
   auto* aud = app.add_subcommand("audit", "is a heuristic admissible and consistent? (against a reverse Dijkstra)");
   add_map_options(*aud, audit_map, true);
-  aud->add_option("--goal", audit_goal, "goal cell")->expected(2)->required();
-  aud->add_option("--heuristic", audit_heuristic, "the heuristic to audit");
+  aud->add_option("--goal", audit_goal, "goal cell")->expected(2)->required()->type_name("X Y")->check(cell_number);
+  aud->add_option("--heuristic", audit_heuristic, "the heuristic to audit")->check(heuristic_name());
   aud->add_flag("--all", all, "audit every heuristic under both cost models and both connectivities");
   aud->add_flag("--json", json, "print JSON");
 
   auto* scen = app.add_subcommand("scen", "run every problem of a MovingAI .scen file and check its optimal length");
   scen->add_option("SCEN", scen_path, "scenario file")->required();
   scen->add_option("--map", scen_map, "the map (default: the one the scenarios name, beside the .scen file)");
-  scen->add_option("--heuristic", scen_heuristic, "heuristic for A* (must be admissible to match)");
+  scen->add_option("--heuristic", scen_heuristic, "heuristic for A* (must be admissible to match)")->check(heuristic_name());
   scen->add_flag("--json", json, "print JSON");
 
   return cspace::apps::run(app, argc, argv, [&] {

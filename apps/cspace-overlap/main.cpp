@@ -3,6 +3,7 @@
 #include <cspace/cspace.hpp>
 
 #include "../common/cli.hpp"
+#include "../common/format.hpp"
 #include "../common/robot.hpp"
 
 #include <nlohmann/json.hpp>
@@ -19,17 +20,13 @@ using namespace cspace;
 
 constexpr std::size_t kListAllPairsUpTo = 6;  // obstacles; above this only meeting pairs are listed
 
-std::string degrees(double d) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", d);
-  return buf;
-}
+using apps::shortest;
+
+std::string degrees(double d) { return shortest(d); }
 
 std::string relation_text(const Relation& r) {
   if (r.contact != Contact::overlapping) return to_string(r.contact);
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "overlapping (area %.6g)", r.overlap_area);
-  return buf;
+  return "overlapping (area " + shortest(r.overlap_area) + ")";
 }
 
 // Every pair to show: the analysis's meeting pairs, plus the disjoint ones for small scenes.
@@ -49,14 +46,15 @@ std::vector<PairOverlap> pairs_to_show(const OverlapAnalysis& a) {
   return all;
 }
 
-std::string table(const Scene& scene, const std::string& path, const Robot& robot, const OverlapAnalysis& a,
-                  double seconds) {
+std::string table(const Scene& scene, const std::string& path, const Robot& robot, const std::string& robot_source,
+                  const OverlapAnalysis& a, double seconds) {
   std::ostringstream out;
   const std::size_t n = scene.obstacles.size();
-  out << "scene: " << path << " (" << n << " obstacles, " << n * (n - 1) / 2 << " pairs)\n";
+  out << "scene: " << path << " (" << apps::count(n, "obstacle", "obstacles") << ", "
+      << apps::count(n < 2 ? 0 : n * (n - 1) / 2, "pair", "pairs") << ")\n";
   out << "robot: " << robot.name;
   if (robot.is_point()) out << " (point robot: C-obstacles are the obstacles)";
-  else out << " (" << robot.shape.vertices.size() << " vertices)";
+  else out << " (" << robot_source << ", " << apps::count(robot.shape.vertices.size(), "vertex", "vertices") << ")";
   out << "\nheadings (degrees):";
   for (double t : a.thetas_degrees) out << ' ' << degrees(t);
   out << "\n\n";
@@ -92,12 +90,13 @@ std::string table(const Scene& scene, const std::string& path, const Robot& robo
     out << line << cspace << '\n';
   }
   if (n > kListAllPairsUpTo) {
-    out << "(" << n * (n - 1) / 2 - a.pairs.size() << " other pairs: disjoint in the workspace and in C-space)\n";
+    const std::size_t others = n * (n - 1) / 2 - a.pairs.size();
+    out << "(" << apps::count(others, "other pair", "other pairs") << ": disjoint in the workspace and in C-space)\n";
   }
   out << "\nclosed passages: " << closed;
   if (!one) out << " (" << opening << " open at some heading)";
-  std::snprintf(line, sizeof line, "\nbroad phase: %zu candidate pairs; analysis took %.1f ms\n", a.candidate_pairs, seconds * 1e3);
-  out << line;
+  out << "\nbroad phase: " << apps::count(a.candidate_pairs, "candidate pair", "candidate pairs") << "; analysis took "
+      << apps::milliseconds(seconds) << "\n";
   return out.str();
 }
 
@@ -157,36 +156,82 @@ void draw_region(SvgCanvas& canvas, SvgLayer layer, const Region& region, const 
   for (const ApproxPolygon& p : region.polygons()) canvas.polygon(layer, p.outer, p.holes, style, title);
 }
 
-std::string picture(const Scene& scene, const OverlapAnalysis& a) {
+// One panel: the obstacles, the C-obstacles at heading k, their overlaps and the closed passages,
+// with the analysed robot drawn at start and goal at that heading.
+SvgCanvas panel(const Scene& scene, const Robot& robot, const OverlapAnalysis& a, std::size_t k, double width_px,
+                const std::string& title) {
   SvgPalette palette;
-  // Grow the view so C-obstacles that reach past the bounds still show.
+  // Grow the view so C-obstacles that reach past the bounds still show (the same view for every
+  // heading, so panels compare).
   Box2 view = extent(scene);
-  for (const Region& q : a.cobstacles[0]) {
-    if (q.empty()) continue;
-    const Box2 b = q.bounding_box();
-    view.min = view.min.cwiseMin(b.min);
-    view.max = view.max.cwiseMax(b.max);
+  for (const auto& heading : a.cobstacles) {
+    for (const Region& q : heading) {
+      if (q.empty()) continue;
+      const Box2 b = q.bounding_box();
+      view.min = view.min.cwiseMin(b.min);
+      view.max = view.max.cwiseMax(b.max);
+    }
   }
-  SvgCanvas canvas = draw_scene(scene, palette, view);
+  Scene shown = scene;
+  if (robot.is_point()) {
+    shown.robot.reset();
+  } else {
+    shown.robot = robot;
+  }
+  const Decimal heading = Decimal::from_double(a.thetas_degrees[k]);
+  for (auto* p : {&shown.start, &shown.goal}) {
+    if (*p) (*p)->theta_degrees = heading;
+  }
+  SvgCanvas canvas = draw_scene(shown, palette, view, width_px);
+  canvas.title(title);
+  bool any_cobstacle = false;
   for (std::size_t i = 0; i < scene.obstacles.size(); ++i) {
-    draw_region(canvas, SvgLayer::cobstacles, a.cobstacles[0][i], palette.cobstacle, "Q " + scene.obstacles[i].name);
+    draw_region(canvas, SvgLayer::cobstacles, a.cobstacles[k][i], palette.cobstacle, "Q " + scene.obstacles[i].name);
+    any_cobstacle = any_cobstacle || !a.cobstacles[k][i].empty();
   }
+  if (any_cobstacle && !robot.is_point()) canvas.legend(SvgSwatch::area, palette.cobstacle, "C-obstacle Q = A + (-R)");
   SvgStyle passage{"none", "#c0392b", 2.0, 1.0, "6 4"};
+  bool any_overlap = false, any_closed = false;
   for (const PairOverlap& p : a.pairs) {
-    const Relation& c = p.cspace[0];
+    const Relation& c = p.cspace[k];
     if (c.contact == Contact::overlapping) {
-      draw_region(canvas, SvgLayer::overlaps, a.cobstacles[0][p.a].intersected(a.cobstacles[0][p.b]), palette.overlap,
+      draw_region(canvas, SvgLayer::overlaps, a.cobstacles[k][p.a].intersected(a.cobstacles[k][p.b]), palette.overlap,
                   "Q " + scene.obstacles[p.a].name + " and Q " + scene.obstacles[p.b].name + " overlap");
+      any_overlap = true;
     }
-    if (p.closed_passage(0)) {
-      const ExactBox2 ba = bounding_box(scene.obstacles[p.a].shape.outer);
-      const ExactBox2 bb = bounding_box(scene.obstacles[p.b].shape.outer);
-      const Point2 ca = (ba.min.approx() + ba.max.approx()) / 2, cb = (bb.min.approx() + bb.max.approx()) / 2;
+    if (p.closed_passage(k)) {
+      auto inside = [&](std::size_t i) {
+        const Obstacle& o = scene.obstacles[i];
+        std::vector<std::vector<Point2>> holes;
+        for (const Polygon& h : o.shape.holes) holes.push_back(to_points(h));
+        return label_point(to_points(o.shape.outer), holes);
+      };
+      const Point2 ca = inside(p.a), cb = inside(p.b);
       canvas.segment(SvgLayer::overlaps, ca, cb, passage);
-      canvas.label((ca + cb) / 2, "closed");
+      canvas.label((ca + cb) / 2, "closed", 11.0);
+      any_closed = true;
     }
   }
-  return canvas.str();
+  if (any_overlap) canvas.legend(SvgSwatch::area, palette.overlap, "overlap of two C-obstacles");
+  if (any_closed) canvas.legend(SvgSwatch::line, passage, "closed passage (obstacles apart, C-obstacles meet)");
+  return canvas;
+}
+
+// Every heading: one picture, or one panel per heading (two to a row) in one document.
+std::string picture(const Scene& scene, const std::string& path, const cspace::apps::ChosenRobot& chosen,
+                    const OverlapAnalysis& a) {
+  const Robot& robot = chosen.robot;
+  const std::string who = robot.is_point() ? std::string("point robot") : "robot " + robot.name + " (" + chosen.source + ")";
+  const std::size_t n = a.thetas_degrees.size();
+  if (n == 1) {
+    return panel(scene, robot, a, 0, 800.0,
+                 "cspace-overlap: " + path + ", " + who + " at " + degrees(a.thetas_degrees[0]) + " degrees").str();
+  }
+  std::vector<SvgCanvas> panels;
+  for (std::size_t k = 0; k < n; ++k) {
+    panels.push_back(panel(scene, robot, a, k, n > 4 ? 360.0 : 480.0, "heading " + degrees(a.thetas_degrees[k]) + " degrees"));
+  }
+  return svg_panels(panels, n > 4 ? 3 : 2, "cspace-overlap: " + path + ", " + who + ", " + apps::count(n, "heading", "headings"));
 }
 
 std::string wkt(const Scene& scene, const OverlapAnalysis& a) {
@@ -206,7 +251,8 @@ int main(int argc, char** argv) {
       "C-obstacles meet are closed passages: the robot cannot pass between them. All decisions\n"
       "are exact for the decimal numbers as written. The robot is the scene's own unless --robot,\n"
       "--robot-rect or --point says otherwise; the headings are --theta or --thetas, else the\n"
-      "scene's start and goal headings, else 0."};
+      "scene's start and goal headings, else 0.",
+      "cspace-overlap"};
   cspace::apps::show_defaults(app);
   std::string scene_path, svg_path, wkt_path;
   cspace::apps::RobotOptions robot_options;
@@ -215,17 +261,18 @@ int main(int argc, char** argv) {
   bool json = false;
   app.add_option("SCENE", scene_path, "scene file (.scene, .wkt or .poly)")->required();
   cspace::apps::add_robot_options(app, robot_options);
-  auto* theta_option = app.add_option("--theta", theta, "robot heading in degrees");
+  auto* theta_option = app.add_option("--theta", theta, "robot heading in degrees")->check(cspace::apps::real_number());
   auto* thetas_option = app.add_option("--thetas", thetas, "analyse N headings 0, 360/N, ... degrees (0: not used)")
-                            ->check(CLI::Range(1, 3600));
+                            ->check(cspace::apps::whole_number(1, 3600));
   theta_option->excludes(thetas_option);
   app.add_flag("--json", json, "print JSON instead of the table");
-  app.add_option("--svg", svg_path, "draw obstacles, C-obstacles (first heading), overlaps and closed passages");
+  app.add_option("--svg", svg_path, "draw obstacles, C-obstacles, overlaps and closed passages (one panel per heading)");
   app.add_option("--wkt", wkt_path, "write the C-obstacles as WKT, one MULTIPOLYGON per obstacle and heading");
 
   return cspace::apps::run(app, argc, argv, [&] {
     const Scene scene = read_scene_file(scene_path);
-    const Robot robot = cspace::apps::choose_robot(scene, robot_options).robot;
+    const cspace::apps::ChosenRobot chosen = cspace::apps::choose_robot(scene, robot_options);
+    const Robot& robot = chosen.robot;
     OverlapOptions options;
     options.thetas_degrees.clear();
     if (thetas > 0) {
@@ -249,8 +296,8 @@ int main(int argc, char** argv) {
 
     // Everything is produced before anything is written.
     const std::string report = json ? to_json(scene, scene_path, robot, analysis, seconds).dump(2) + "\n"
-                                    : table(scene, scene_path, robot, analysis, seconds);
-    const std::string svg = svg_path.empty() ? std::string() : picture(scene, analysis);
+                                    : table(scene, scene_path, robot, chosen.source, analysis, seconds);
+    const std::string svg = svg_path.empty() ? std::string() : picture(scene, scene_path, chosen, analysis);
     const std::string cobstacles = wkt_path.empty() ? std::string() : wkt(scene, analysis);
     std::vector<std::pair<std::string, std::string_view>> files;
     if (!svg_path.empty()) files.emplace_back(svg_path, svg);

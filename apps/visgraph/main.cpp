@@ -10,7 +10,6 @@
 
 #include <Eigen/Geometry>
 
-#include <cstdio>
 #include <iostream>
 #include <sstream>
 
@@ -28,8 +27,10 @@ const char* method_name(VisibilityMethod m) {
   return "sweep";
 }
 
-std::string picture(const Scene& scene, const VisibilityGraph& graph, const Robot& robot, double theta,
-                    const ShortestPath& path, bool show_graph) {
+std::string picture(const Scene& scene, const std::string& scene_path, const VisibilityGraph& graph,
+                    const cspace::apps::ChosenRobot& chosen, double theta, const std::string& method,
+                    const std::string& search, const ShortestPath& path, bool show_graph) {
+  const Robot& robot = chosen.robot;
   const SvgPalette palette;
   Box2 view = extent(scene);
   const Box2 free_box = graph.free_region().bounding_box();
@@ -40,21 +41,29 @@ std::string picture(const Scene& scene, const VisibilityGraph& graph, const Robo
   Scene shown = scene;
   shown.start.reset();  // drawn below at the query's points
   shown.goal.reset();
+  shown.robot.reset();  // the robot analysed is drawn below, along the path
   SvgCanvas canvas = draw_scene(shown, palette, view);
+  canvas.title("visgraph: " + scene_path + ", " +
+               (robot.is_point() ? std::string("point robot")
+                                 : "robot " + robot.name + " (" + chosen.source + ") at " + apps::shortest(theta) + " degrees") +
+               ", " + method + " graph, " + (search == "astar" ? "A*" : "Dijkstra"));
   if (!robot.is_point()) {
     // The free space's boundary is the boundary of the C-obstacles (and shrunk bounds).
+    const SvgStyle boundary{"none", "#b9770e", 1.0, 1.0, "4 3"};
     for (const ApproxPolygon& p : graph.free_region().polygons()) {
-      canvas.polygon(SvgLayer::cobstacles, p.outer, p.holes, SvgStyle{"none", "#b9770e", 1.0, 1.0, "4 3"},
-                     "free space of the reference point");
+      canvas.polygon(SvgLayer::cobstacles, p.outer, p.holes, boundary, "free space of the reference point");
     }
+    canvas.legend(SvgSwatch::line, boundary, "free-space boundary (C-obstacles) of the reference point");
   }
   if (show_graph) {
     for (const auto& [u, v] : graph.edges()) {
       canvas.segment(SvgLayer::graph_edges, graph.vertices()[u], graph.vertices()[v], palette.edge);
     }
+    canvas.legend(SvgSwatch::line, palette.edge, "visibility graph edges (" + apps::count(graph.edge_count(), "edge", "edges") + ")");
   }
   if (path.status == PathStatus::found) {
     canvas.polyline(SvgLayer::paths, path.points, palette.path);
+    canvas.legend(SvgSwatch::line, palette.path, "shortest path, length " + apps::shortest(path.length));
     if (!robot.is_point()) {
       // The robot's footprint at every vertex of the path and along its segments.
       const double step = 0.5;
@@ -67,14 +76,18 @@ std::string picture(const Scene& scene, const VisibilityGraph& graph, const Robo
         }
       }
       canvas.robot(robot.shape, Pose2{path.points.back(), theta * M_PI / 180.0}, palette.robot);
+      canvas.legend(SvgSwatch::area, SvgStyle{"#8e44ad", "#5b2c6f", 0.5, 0.12, ""},
+                    "robot " + robot.name + " along the path (at the goal: darker)");
     }
   }
-  if (!path.points.empty()) {
-    canvas.marker(SvgLayer::markers, path.points.front(), 5.0, palette.start, "start");
-    canvas.label(path.points.front(), "start");
-    canvas.marker(SvgLayer::markers, path.points.back(), 5.0, palette.goal, "goal");
-    canvas.label(path.points.back(), "goal");
-  }
+  if (path.status != PathStatus::found) canvas.legend(SvgSwatch::line, palette.path, "no path: " + path.reason);
+  const Point2 start = scene.start->position.approx(), goal = scene.goal->position.approx();
+  canvas.marker(SvgLayer::markers, start, 5.0, palette.start, "start");
+  canvas.label(start, "start");
+  canvas.marker(SvgLayer::markers, goal, 5.0, palette.goal, "goal");
+  canvas.label(goal, "goal");
+  canvas.legend(SvgSwatch::marker, palette.start, "start");
+  canvas.legend(SvgSwatch::marker, palette.goal, "goal");
   return canvas.str();
 }
 
@@ -86,7 +99,8 @@ int main(int argc, char** argv) {
       "finds the shortest path from start to goal with Boost.Graph. For a robot (the scene's own,\n"
       "--robot or --robot-rect) it plans for the robot's reference point among the C-obstacles at\n"
       "one heading (--theta, else the scene's start heading), so the path is shortest for the\n"
-      "translating robot; --point plans for a point. Reads .scene, .poly and .wkt files."};
+      "translating robot; --point plans for a point. Reads .scene, .poly and .wkt files.",
+      "visgraph"};
   cspace::apps::show_defaults(app);
   std::string scene_path, svg_path, method_text = "sweep", search_text = "astar";
   std::vector<std::string> start_xy, goal_xy;
@@ -100,13 +114,14 @@ int main(int argc, char** argv) {
   app.add_option("--goal", goal_xy, "goal point (default: the scene's goal)")
       ->expected(2)->type_name("X Y")->check(cspace::apps::decimal_number());
   cspace::apps::add_robot_options(app, robot_options);
-  app.add_option("--theta", theta, "robot heading in degrees (default: the scene's start heading, else 0)");
+  app.add_option("--theta", theta, "robot heading in degrees (default: the scene's start heading, else 0)")
+      ->check(cspace::apps::real_number());
   app.add_option("--method", method_text, "graph construction: naive (O(n^3) oracle), sweep (Lee, O(n^2 log n)), reduced")
-      ->check(CLI::IsMember({"naive", "sweep", "reduced"}));
+      ->check(cspace::apps::one_of({"naive", "sweep", "reduced"}));
   app.add_option("--search", search_text, "shortest-path search: dijkstra or astar")
-      ->check(CLI::IsMember({"dijkstra", "astar"}));
+      ->check(cspace::apps::one_of({"dijkstra", "astar"}));
   app.add_option("--threads", threads, "threads that build the graph: 0 = one per core, 1 = no extra threads")
-      ->check(CLI::Range(0u, 256u));
+      ->check(cspace::apps::whole_number(0, 256));
   app.add_option("--svg", svg_path, "draw obstacles, the path (and the robot along it) to this SVG file");
   app.add_flag("--show-graph", show_graph, "draw the graph's edges in the SVG");
   app.add_flag("--json", json, "print JSON instead of text");
@@ -117,12 +132,11 @@ int main(int argc, char** argv) {
     if (!start_xy.empty()) scene.start = Placement{cspace::apps::point_option(start_xy), scene.start ? scene.start->theta_degrees : Decimal()};
     if (!goal_xy.empty()) scene.goal = Placement{cspace::apps::point_option(goal_xy), scene.goal ? scene.goal->theta_degrees : Decimal()};
     if (!scene.start || !scene.goal) {
-      std::cerr << "visgraph: " << scene_path << " has no start or goal: give --start X Y and --goal X Y\n";
-      return cspace::apps::kExitBadUsage;
+      throw cspace::apps::UsageError(scene_path + " has no start or goal: give --start X Y and --goal X Y");
     }
     const cspace::apps::ChosenRobot chosen = cspace::apps::choose_robot(scene, robot_options);
     const Robot& robot = chosen.robot;
-    const double heading = robot.is_point() ? 0.0 : cspace::apps::one_heading(scene, theta, "visgraph");
+    const double heading = robot.is_point() ? 0.0 : cspace::apps::one_heading(scene, theta);
     const VisibilityMethod method = method_text == "naive"   ? VisibilityMethod::naive
                                     : method_text == "reduced" ? VisibilityMethod::reduced
                                                                : VisibilityMethod::sweep;
@@ -134,7 +148,9 @@ int main(int argc, char** argv) {
     const ShortestPath astar = graph.shortest_path(start, goal, SearchAlgorithm::astar);
     const ShortestPath& path = search_text == "dijkstra" ? dijkstra : astar;
     // A start or goal the user gave in an obstacle or beyond the bounds is bad input here.
-    if (path.status != PathStatus::found && path.status != PathStatus::no_path) throw Error(path.reason);
+    if (path.status != PathStatus::found && path.status != PathStatus::no_path) {
+      cspace::apps::placement_refused(path.status, path.reason, scene);
+    }
 
     std::ostringstream out;
     if (json) {
@@ -156,32 +172,26 @@ int main(int argc, char** argv) {
                     {"search_seconds", path.search_seconds}};
       out << j.dump(2) << '\n';
     } else {
-      char line[256];
       out << "scene: " << scene_path << "\n";
       out << "robot: "
           << (robot.is_point() ? std::string("point")
                                : robot.name + " (" + chosen.source + ", C-space mode at " + apps::shortest(heading) + " degrees)")
           << "\n";
-      std::snprintf(line, sizeof line, "graph: %s, %zu vertices, %zu edges, built in %.3f ms (visibility %.3f ms)\n",
-                    method_name(method), graph.vertex_count(), graph.edge_count(), graph.build_seconds() * 1e3,
-                    graph.visibility_seconds() * 1e3);
-      out << line;
+      out << "graph: " << method_name(method) << ", " << apps::count(graph.vertex_count(), "vertex", "vertices") << ", "
+          << apps::count(graph.edge_count(), "edge", "edges") << ", built in " << apps::milliseconds(graph.build_seconds())
+          << " (visibility " << apps::milliseconds(graph.visibility_seconds()) << ")\n";
       if (path.status == PathStatus::found) {
-        std::snprintf(line, sizeof line, "length: %.12g\n", path.length);
-        out << line << "path:";
+        out << "length: " << apps::shortest(path.length) << "\npath:";
         for (const Point2& p : path.points) out << ' ' << point_text(p);
         out << '\n';
       } else {
         out << "no path: " << path.reason << "\n";
       }
-      std::snprintf(line, sizeof line,
-                    "search: %s; settled vertices: dijkstra %zu, astar %zu\n"
-                    "query: %zu edges added, connect %.3f ms, search %.3f ms\n",
-                    search_text.c_str(), dijkstra.settled, astar.settled, path.query_edges,
-                    path.connect_seconds * 1e3, path.search_seconds * 1e3);
-      out << line;
+      out << "search: " << search_text << "; settled vertices: dijkstra " << dijkstra.settled << ", astar "
+          << astar.settled << "\nquery: " << apps::count(path.query_edges, "edge", "edges") << " added, connect "
+          << apps::milliseconds(path.connect_seconds) << ", search " << apps::milliseconds(path.search_seconds) << "\n";
     }
-    const std::string svg = svg_path.empty() ? std::string() : picture(scene, graph, robot, heading, path, show_graph);
+    const std::string svg = svg_path.empty() ? std::string() : picture(scene, scene_path, graph, chosen, heading, method_name(method), search_text, path, show_graph);
     if (!svg_path.empty()) write_file_atomically(svg_path, svg);
     std::cout << out.str();
     return 0;

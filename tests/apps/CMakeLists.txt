@@ -68,19 +68,19 @@ cspace_app_test(overlap.bad_scene_writes_nothing --exit 1 --empty-stdout --absen
 
 set(VISGRAPH $<TARGET_FILE:visgraph>)
 cspace_app_test(visgraph.help --exit 0 --stdout "Usage" --stdout "--method" -- ${VISGRAPH} --help)
-cspace_app_test(visgraph.env1 --exit 0 --stdout "length: 11.6832385059" --stdout "path: (1, 1) (4, 3) (6, 7) (9, 9)"
+cspace_app_test(visgraph.env1 --exit 0 --stdout "length: 11.683238505927559" --stdout "path: (1, 1) (4, 3) (6, 7) (9, 9)"
   -- ${VISGRAPH} ${DATA}/env1.scene)
-cspace_app_test(visgraph.env1_reduced_dijkstra --exit 0 --stdout "length: 11.6832385059" --stdout "graph: reduced"
+cspace_app_test(visgraph.env1_reduced_dijkstra --exit 0 --stdout "length: 11.683238505927559" --stdout "graph: reduced"
   -- ${VISGRAPH} ${DATA}/env1.scene --method reduced --search dijkstra)
-cspace_app_test(visgraph.env1_naive --exit 0 --stdout "length: 11.6832385059" --stdout "12 vertices, 40 edges"
+cspace_app_test(visgraph.env1_naive --exit 0 --stdout "length: 11.683238505927559" --stdout "12 vertices, 40 edges"
   -- ${VISGRAPH} ${DATA}/env1.scene --method naive)
 cspace_app_test(visgraph.box_robot --exit 0 --stdout "C-space mode at 0 degrees" --stdout "(4.5, 2.75)" --xml box.svg
   -- ${VISGRAPH} ${DATA}/env1.scene --robot ${DATA}/robots/box.scene --svg box.svg --show-graph)
 cspace_app_test(visgraph.poly --exit 0 --stdout "path: (0.5, 11) (2.5, 8) (4, 4) (11, 0.5)"
   -- ${VISGRAPH} ${DATA}/l-room.poly --start 0.5 11 --goal 11 0.5)
-cspace_app_test(visgraph.wkt --exit 0 --stdout "length: 11.6832385059"
+cspace_app_test(visgraph.wkt --exit 0 --stdout "length: 11.683238505927559"
   -- ${VISGRAPH} ${DATA}/obstacles.wkt --start 1 1 --goal 9 9)
-cspace_app_test(visgraph.one_thread --exit 0 --stdout "length: 11.6832385059" -- ${VISGRAPH} ${DATA}/env1.scene --threads 1)
+cspace_app_test(visgraph.one_thread --exit 0 --stdout "length: 11.683238505927559" -- ${VISGRAPH} ${DATA}/env1.scene --threads 1)
 cspace_app_test(visgraph.json --exit 0 --stdout "\"status\": \"found\"" --stdout "\"astar\":"
   -- ${VISGRAPH} ${DATA}/env2.scene --json)
 cspace_app_test(visgraph.start_in_obstacle --exit 1 --empty-stdout --absent out.svg
@@ -110,15 +110,16 @@ cspace_app_test(grid.audit_all --exit 0 --stdout "euclidean                    u
   -- ${GRID} audit ${MAI}/arena.map --goal 24 24 --all)
 cspace_app_test(grid.audit_json --exit 0 --stdout "\"admissible\": false"
   -- ${GRID} audit ${MAI}/arena.map --goal 24 24 --heuristic euclidean --cost uniform --json)
-cspace_app_test(grid.plan_svg --exit 0 --stdout "cost: 24.3848" --stdout "length: 20 cells" --xml plan.svg
+cspace_app_test(grid.plan_svg --exit 0 --stdout "cost: 24.384776310850235" --stdout "length: 20 cells"
+  --stdout "settings: 8-connected, octile costs, corner cutting off, astar with heuristic octile" --stdout "path: (1, 11) (2, 11)" --xml plan.svg
   -- ${GRID} plan ${MAI}/arena.map --start 1 11 --goal 20 24 --svg plan.svg)
 cspace_app_test(grid.plan_scene --exit 0 --stdout "map:" --stdout "cost:"
   -- ${GRID} plan ${DATA}/env1.scene --cell 0.5 --start 1 17 --goal 17 1)
 cspace_app_test(grid.plan_blocked_start --exit 1 --empty-stdout --absent plan.svg --stderr "start (0, 0) is blocked"
   -- ${GRID} plan ${MAI}/arena.map --start 0 0 --goal 20 24 --svg plan.svg)
-cspace_app_test(grid.scene_without_cell --exit 1 --empty-stdout --stderr "needs --cell SIZE"
+cspace_app_test(grid.scene_without_cell --exit 2 --empty-stdout --stderr "cspace-grid: error: rasterising" --stderr "needs --cell SIZE"
   -- ${GRID} plan ${DATA}/env1.scene --start 1 1 --goal 2 2)
-cspace_app_test(grid.bad_heuristic --exit 1 --empty-stdout --stderr "unknown name 'taxicab'"
+cspace_app_test(grid.bad_heuristic --exit 2 --empty-stdout --stderr "unknown name 'taxicab'" --stderr "Run with --help"
   -- ${GRID} plan ${MAI}/arena.map --start 1 11 --goal 20 24 --heuristic taxicab)
 cspace_app_test(grid.bad_connectivity --exit 2 --empty-stdout
   -- ${GRID} plan ${MAI}/arena.map --start 1 11 --goal 20 24 --connectivity 6)
@@ -173,27 +174,28 @@ add_test(NAME app.hard_inputs
 add_test(NAME app.hard_star_million
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check-star.sh $<TARGET_FILE_DIR:cspace-convert> ${HARD}/star.awk
           ${WORK}/hard_star 1000000)
-set_tests_properties(app.hard_star_million PROPERTIES TIMEOUT 1200)
+# About a minute: labelled slow, so `scripts/test --quick` (ctest -LE slow) skips it; CI runs it.
+set_tests_properties(app.hard_star_million PROPERTIES TIMEOUT 1200 LABELS slow)
 set(FINE ${HARD}/far-and-fine.scene)
 # Point robot: straight up through the 1e-6 gap between A and B, 14e-6 long.
-cspace_app_test(hard.fine_visgraph --exit 0 --stdout "length: 1.4e-05"
+cspace_app_test(hard.fine_visgraph --exit 0 --stdout "length: 0.000014"
   --stdout "path: (1000000000.0000035, 1999999999.999995) (1000000000.0000035, 2000000000.000009)"
   -- ${VISGRAPH} ${FINE})
 # A 1e-6 square robot: the gap is closed (C-obstacles of A and B share an edge), so around B:
 # 2 sqrt(4² + 4.5²) + 5 = 17.0415945788 (units of 1e-6).
-cspace_app_test(hard.fine_visgraph_robot --exit 0 --stdout "length: 1.70415945788e-05"
+cspace_app_test(hard.fine_visgraph_robot --exit 0 --stdout "length: 0.000017041594578792297"
   --stdout "(1000000000.0000075, 1999999999.9999995) (1000000000.0000075, 2000000000.0000045)"
   -- ${VISGRAPH} ${FINE} --robot-rect 0.000001 0.000001)
 cspace_app_test(hard.fine_overlap --exit 0
   --stdout "A     B     disjoint                      touching  closed passage (zero clearance)"
   --stdout "B     C     disjoint                      disjoint" --stdout "closed passages: 1"
   -- ${OVERLAP} ${FINE} --robot-rect 0.000001 0.000001)
-cspace_app_test(hard.fine_bug --exit 0 --stdout "length 1.4e-05, D = 1.4e-05, 0 hits"
+cspace_app_test(hard.fine_bug --exit 0 --stdout "length 0.000014, D = 0.000014, 0 hits"
   -- ${BUG} ${FINE})
 # 1e-6 cells: column 13 is the gap (free: the cells only touch A and B), column 11 is A's.
 cspace_app_test(hard.fine_grid_gap --exit 0 --stdout "cost: 15" --stdout "length: 16 cells"
   -- ${GRID} plan ${FINE} --cell 0.000001 --start 13 25 --goal 13 10)
-cspace_app_test(hard.fine_grid_around --exit 0 --stdout "cost: 16.6569"
+cspace_app_test(hard.fine_grid_around --exit 0 --stdout "cost: 16.65685424949238"
   -- ${GRID} plan ${FINE} --cell 0.000001 --start 11 25 --goal 11 10)
 cspace_app_test(hard.fine_convert --exit 0 --stdout "rect B 1000000000.000004 2000000000 0.000003 0.000004"
   -- ${CONVERT} ${FINE} --to scene)
@@ -233,3 +235,19 @@ cspace_json_test(grid_scen cspace-grid-scen ${GRID} scen ${MAI}/arena.map.scen -
 add_test(NAME app.bad_inputs
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check-bad-inputs.sh ${BAD} $<TARGET_FILE_DIR:cspace-convert>
           ${PROJECT_SOURCE_DIR}/tests/data/movingai/arena.map ${WORK}/bad_inputs)
+
+# Pictures explain themselves (titles, legends, every heading, the robot analysed) and render
+# alike in a browser (headless Chromium) and in librsvg; the render check fails on a picture
+# they draw differently.
+find_program(CSPACE_RSVG rsvg-convert REQUIRED)
+find_program(CSPACE_CHROMIUM chromium REQUIRED)
+# Debian's python3 (with python3-pil), not another python3 earlier on PATH.
+find_program(CSPACE_SYSTEM_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
+add_test(NAME app.svg_pictures
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check-svgs.sh $<TARGET_FILE_DIR:cspace-convert> ${DATA}
+          ${PROJECT_SOURCE_DIR}/tests/data ${CSPACE_SYSTEM_PYTHON} ${WORK}/svg_pictures)
+add_test(NAME app.svg_render_check_can_fail
+  COMMAND ${CSPACE_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check-render.py ${WORK}/render_can_fail
+          ${PROJECT_SOURCE_DIR}/tests/data/render-differs.svg)
+set_tests_properties(app.svg_render_check_can_fail PROPERTIES
+  PASS_REGULAR_EXPRESSION "FAIL [^\n]*render-differs.svg: 200 x 100, [0-9.]+% of pixels differ")

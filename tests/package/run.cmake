@@ -1,6 +1,8 @@
 # SPDX-License-Identifier: MIT
 # Installs cspace into a temporary prefix, builds tests/package/consumer against it with
 # find_package(cspace), and runs it on a shipped scene.
+# Then runs every installed app from the prefix, with no library path set: they must find the
+# installed library through their relative run path.
 # Inputs: CSPACE_BINARY_DIR, CONSUMER_DIR, WORK_DIR, SCENE.
 file(REMOVE_RECURSE "${WORK_DIR}")
 set(prefix "${WORK_DIR}/prefix")
@@ -37,4 +39,24 @@ run("${WORK_DIR}/build/consumer" "${SCENE}")
 message(STATUS "${last_output}")
 if(NOT last_output MATCHES "cspace 0.1.0\nobstacles: 2\n")
   message(FATAL_ERROR "unexpected consumer output:\n${last_output}")
+endif()
+
+# The installed apps start (their run path finds the installed libcspace, not the build tree's).
+set(ENV{LD_LIBRARY_PATH} "")
+foreach(app cspace-convert cspace-overlap visgraph cspace-grid cspace-bug)
+  if(NOT EXISTS "${prefix}/bin/${app}")
+    message(FATAL_ERROR "install is missing bin/${app}")
+  endif()
+  run("${prefix}/bin/${app}" --help)
+endforeach()
+run("${prefix}/bin/visgraph" "${SCENE}")
+if(NOT last_output MATCHES "length: 11.68323850")
+  message(FATAL_ERROR "unexpected output of the installed visgraph:\n${last_output}")
+endif()
+# The library it loaded is the installed one.
+execute_process(COMMAND ldd "${prefix}/bin/visgraph" OUTPUT_VARIABLE linked)
+string(REGEX MATCH "libcspace[^\n]*" cspace_line "${linked}")
+string(FIND "${cspace_line}" "=> ${prefix}/" at)
+if(at EQUAL -1)
+  message(FATAL_ERROR "the installed visgraph loads '${cspace_line}', not the library in ${prefix}")
 endif()

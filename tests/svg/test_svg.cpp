@@ -7,7 +7,10 @@
 
 #include <cstdlib>
 #include <fstream>
+#include <array>
 #include <regex>
+#include <string>
+#include <vector>
 
 namespace cspace {
 namespace {
@@ -41,9 +44,129 @@ TEST(Svg, SceneDrawingIsWellFormedAndHasEveryLayer) {
   }
   EXPECT_EQ(count(svg, "<title>left</title>"), 1u);
   EXPECT_EQ(count(svg, "<title>right</title>"), 1u);
-  EXPECT_EQ(count(svg, ">start</text>"), 1u);
-  EXPECT_EQ(count(svg, ">goal</text>"), 1u);
+  // Once as a label, once in the legend.
+  EXPECT_EQ(count(svg, ">start</text>"), 2u);
+  EXPECT_EQ(count(svg, ">goal</text>"), 2u);
   EXPECT_NE(svg.find("units</text>"), std::string::npos);
+  // The legend names every kind drawn.
+  for (const char* entry : {">workspace bounds</text>", ">obstacle</text>", ">robot &apos;box&apos; at start and goal</text>"}) {
+    EXPECT_EQ(count(svg, entry), 1u) << entry;
+  }
+}
+
+// The x, y and font size of every <text> of the labels layer.
+struct PlacedText {
+  double x, y, size;
+  std::string text;
+};
+std::vector<PlacedText> labels_of(const std::string& svg) {
+  std::vector<PlacedText> out;
+  const auto begin = svg.find("<g id=\"labels\">");
+  const auto end = svg.find("</g>", begin);
+  const std::regex text("<text x=\"([-0-9.]+)\" y=\"([-0-9.]+)\" font-size=\"([0-9.]+)\"[^>]*>([^<]*)</text>");
+  const std::string layer = svg.substr(begin, end - begin);
+  for (std::sregex_iterator i(layer.begin(), layer.end(), text), e; i != e; ++i) {
+    out.push_back({std::stod((*i)[1]), std::stod((*i)[2]), std::stod((*i)[3]), (*i)[4]});
+  }
+  return out;
+}
+
+TEST(Svg, LabelsAtOnePointAreMovedApart) {
+  SvgCanvas canvas(Box2{{0, 0}, {10, 10}}, 400.0);
+  for (int i = 0; i < 12; ++i) canvas.label({5, 5}, "label " + std::to_string(i), 12.0, i % 2 == 0);
+  const std::vector<PlacedText> labels = labels_of(canvas.str());
+  ASSERT_EQ(labels.size(), 12u);
+  // Boxes from the same width rule the canvas uses (0.6 em a letter): no two may overlap.
+  auto box = [](const PlacedText& t, bool centred) {
+    const double w = 0.6 * t.size * static_cast<double>(t.text.size());
+    const double left = centred ? t.x - w / 2 : t.x;
+    return std::array<double, 4>{left, t.y - t.size, left + w, t.y + 0.25 * t.size};
+  };
+  for (std::size_t i = 0; i < labels.size(); ++i) {
+    for (std::size_t j = i + 1; j < labels.size(); ++j) {
+      const auto a = box(labels[i], i % 2 == 0), b = box(labels[j], j % 2 == 0);
+      const bool overlap = a[0] < b[2] && b[0] < a[2] && a[1] < b[3] && b[1] < a[3];
+      EXPECT_FALSE(overlap) << labels[i].text << " and " << labels[j].text;
+    }
+  }
+  // The first keeps its own spot (centred on the point: x = 30 + 5 * 40).
+  EXPECT_DOUBLE_EQ(labels[0].x, 230.0);
+}
+
+// Crossing-number test in doubles, independent of the code under test.
+bool inside(const std::vector<Point2>& ring, const Point2& p) {
+  bool in = false;
+  for (std::size_t i = 0, j = ring.size() - 1; i < ring.size(); j = i++) {
+    if ((ring[i].y() > p.y()) != (ring[j].y() > p.y()) &&
+        p.x() < (ring[j].x() - ring[i].x()) * (p.y() - ring[i].y()) / (ring[j].y() - ring[i].y()) + ring[i].x()) {
+      in = !in;
+    }
+  }
+  return in;
+}
+
+TEST(Svg, LabelPointsLieInsideNonConvexAndHoledPolygons) {
+  // A U (box centre in the gap), a C, a thin L, and a square with a big hole (centre in the hole).
+  const std::vector<std::vector<Point2>> shapes = {
+      {{0, 0}, {6, 0}, {6, 6}, {4, 6}, {4, 2}, {2, 2}, {2, 6}, {0, 6}},
+      {{0, 0}, {5, 0}, {5, 1}, {1, 1}, {1, 4}, {5, 4}, {5, 5}, {0, 5}},
+      {{0, 0}, {10, 0}, {10, 0.1}, {0.1, 0.1}, {0.1, 10}, {0, 10}},
+      {{0, 0}, {4, 0}, {4, 4}, {0, 4}}};
+  for (std::size_t k = 0; k < shapes.size(); ++k) {
+    const std::vector<std::vector<Point2>> holes =
+        k == 3 ? std::vector<std::vector<Point2>>{{{0.5, 0.5}, {0.5, 3.5}, {3.5, 3.5}, {3.5, 0.5}}}
+               : std::vector<std::vector<Point2>>{};
+    const Point2 p = label_point(shapes[k], holes);
+    EXPECT_TRUE(inside(shapes[k], p)) << k << ": " << p.transpose();
+    for (const auto& h : holes) EXPECT_FALSE(inside(h, p)) << k << ": " << p.transpose();
+  }
+  // In the U, the label stands in the wide base, away from its edges.
+  const Point2 u = label_point(shapes[0], {});
+  EXPECT_NEAR(u.y(), 1.0, 1e-9);
+  EXPECT_NEAR(u.x(), 3.0, 1e-9);
+  EXPECT_THROW(label_point({}, {}), InvalidArgument);
+}
+
+TEST(Svg, TitleAndLegendAreDrawnAndLegendEntriesAreNotRepeated) {
+  SvgCanvas canvas(Box2{{0, 0}, {1, 1}}, 200.0);
+  const Point2 before = canvas.size_px();
+  canvas.title("app: a <scene>");
+  canvas.legend(SvgSwatch::area, SvgStyle{"red", "black", 1, 0.5, ""}, "obstacle");
+  canvas.legend(SvgSwatch::line, SvgStyle{"none", "green", 2, 1, ""}, "path, length 3");
+  canvas.legend(SvgSwatch::marker, SvgStyle{"blue", "white", 1, 1, ""}, "start");
+  canvas.legend(SvgSwatch::area, SvgStyle{"red", "black", 1, 0.5, ""}, "obstacle");
+  const std::string svg = canvas.str();
+  EXPECT_TRUE(well_formed(svg)) << svg;
+  EXPECT_EQ(count(svg, "<title>app: a &lt;scene&gt;</title>"), 1u);
+  EXPECT_EQ(count(svg, ">app: a &lt;scene&gt;</text>"), 1u);
+  EXPECT_EQ(count(svg, ">obstacle</text>"), 1u);
+  EXPECT_EQ(count(svg, ">path, length 3</text>"), 1u);
+  EXPECT_EQ(count(svg, ">start</text>"), 1u);
+  // The title and the legend make the picture taller, not narrower.
+  EXPECT_GT(canvas.size_px().y(), before.y() + 28);
+  EXPECT_EQ(canvas.size_px().x(), before.x());
+  EXPECT_NE(svg.find("height=\"" + std::to_string(static_cast<int>(canvas.size_px().y()))), std::string::npos);
+}
+
+TEST(Svg, PanelsMakeOneDocumentWithDistinctLayerIds) {
+  std::vector<SvgCanvas> panels;
+  for (int k = 0; k < 3; ++k) {
+    SvgCanvas c(Box2{{0, 0}, {1, 1}}, 100.0);
+    c.title("heading " + std::to_string(90 * k));
+    c.marker(SvgLayer::markers, {0.5, 0.5}, 2.0, SvgStyle{});
+    panels.push_back(c);
+  }
+  const std::string svg = svg_panels(panels, 2, "three headings");
+  EXPECT_TRUE(well_formed(svg)) << svg;
+  EXPECT_EQ(count(svg, "<g id=\"panel-"), 3u);
+  for (const char* id : {"p1-markers", "p2-markers", "p3-markers"}) EXPECT_EQ(count(svg, std::string("\"") + id + "\""), 1u);
+  EXPECT_EQ(count(svg, ">heading 180</text>"), 1u);
+  EXPECT_EQ(count(svg, "<title>three headings</title>"), 1u);
+  // Two columns: the third panel starts a second row.
+  const double w = panels[0].size_px().x();
+  EXPECT_NE(svg.find("id=\"panel-2\" transform=\"translate(" + std::to_string(w).substr(0, std::to_string(w).find('.') + 3)),
+            std::string::npos) << svg;
+  EXPECT_THROW(svg_panels({}, 2), InvalidArgument);
 }
 
 TEST(Svg, YAxisPointsUpAndTheViewBoxFollowsTheBounds) {

@@ -9,6 +9,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 namespace cspace {
@@ -36,11 +37,28 @@ struct Robot {
   friend bool operator!=(const Robot& a, const Robot& b) { return !(a == b); }
 };
 
+/// Where a statement was read: the file as the caller named it, and the 1-based line and byte
+/// column of the statement's first argument. Empty (line 0) for values made in code or taken
+/// from a command line.
+struct SourceLocation {
+  std::string path;      ///< the file name as given to the reader
+  std::size_t line = 0;  ///< 1-based line; 0 when not read from a file
+  std::size_t column = 0;  ///< 1-based byte column
+  /// True when the value was read from a file.
+  bool known() const { return line > 0; }
+};
+
 /// A start or goal: the robot's reference point and heading. The heading is in degrees,
 /// counter-clockwise, as written in scene files (exact); to_pose() converts to radians.
 struct Placement {
+  Placement() = default;
+  /// A placement at `at` with heading `theta` (degrees), read from `from` (if from a file).
+  Placement(ExactPoint2 at, Decimal theta = {}, SourceLocation from = {})
+      : position(std::move(at)), theta_degrees(std::move(theta)), source(std::move(from)) {}
+
   ExactPoint2 position;   ///< world position of the robot's reference point
   Decimal theta_degrees;  ///< heading in degrees, counter-clockwise from +x
+  SourceLocation source;  ///< where a file gave it (not part of the comparison)
   /// The placement as a Pose2 (radians).
   CSPACE_EXPORT Pose2 to_pose() const;
   friend bool operator==(const Placement& a, const Placement& b) {

@@ -20,6 +20,7 @@ enum class SvgLayer {
   obstacles,    ///< workspace obstacles
   overlaps,     ///< shaded overlap regions
   graph_edges,  ///< graph edges (e.g. visibility graph)
+  halos,        ///< light outlines under paths, so they stand out on obstacle outlines
   paths,        ///< paths and traces
   robots,       ///< robot footprints at poses
   markers,      ///< start, goal and other point markers
@@ -36,8 +37,15 @@ struct SvgStyle {
   std::string dash;               ///< SVG dash array (pixels), empty for solid
 };
 
+/// How a legend entry shows its layer: a filled square, a line, or a round marker.
+enum class SvgSwatch { area, line, marker };
+
 /// An SVG picture of a region of the world. World y points up; the picture flips it for
-/// display, keeps the aspect ratio, and draws a scale bar. Text is XML-escaped.
+/// display, keeps the aspect ratio, and draws a scale bar. A title (when set) stands above the
+/// picture and a legend (one row per entry, in the order added) below it. Labels are placed so
+/// that they do not overlap each other: one that would is moved to the nearest free spot close
+/// to its point. Text is XML-escaped. Only SVG 1.1 features that browsers and librsvg draw
+/// alike are used (no CSS, no fonts but the generic sans-serif, no filters).
 class CSPACE_EXPORT SvgCanvas {
  public:
   /// A canvas showing `view` (world units) with a margin, `width_px` pixels wide.
@@ -55,18 +63,44 @@ class CSPACE_EXPORT SvgCanvas {
   /// A round marker of `radius_px` pixels.
   void marker(SvgLayer layer, const Point2& at, double radius_px, const SvgStyle& style,
               std::string_view title = {});
-  /// Text at a world point: offset a little up and right of it, or centred on it.
+  /// Text at a world point: offset a little up and right of it, or centred on it; moved when
+  /// it would overlap a label placed before it.
   void label(const Point2& at, std::string_view text, double size_px = 12.0, bool centred = false);
+  /// The title line above the picture (also the document's `<title>`).
+  void title(std::string_view text);
+  /// A legend entry: `text` beside a swatch drawn in `style`. An entry with the same text as
+  /// an earlier one is not repeated.
+  void legend(SvgSwatch swatch, const SvgStyle& style, std::string_view text);
   /// A robot outline (body frame) placed at `pose`; a point robot (no vertices) draws a dot.
   void robot(const Polygon& body, const Pose2& pose, const SvgStyle& style);
 
   /// The complete SVG document.
   std::string str() const;
 
+  /// Total width and height of the document in pixels (picture, margins, title and legend).
+  Point2 size_px() const;
+  /// The document's content without the XML prolog and outer `<svg>` element, as drawn at
+  /// the origin; layer ids are prefixed with `id_prefix` (for several panels in one document).
+  std::string body(std::string_view id_prefix = {}) const;
+
  private:
+  struct Label {
+    Point2 at_px;
+    std::string text;
+    double size_px;
+    bool centred;
+  };
+  struct LegendEntry {
+    SvgSwatch swatch;
+    SvgStyle style;
+    std::string text;
+  };
   Point2 to_px(const Point2& p) const;
   std::string points_attr(const std::vector<Point2>& points) const;
   void add(SvgLayer layer, std::string element);
+  double top_px() const;
+  double legend_px() const;
+  static std::string placed_labels(const std::vector<Label>& labels);
 
   Box2 view_;
   double scale_;  // pixels per world unit
@@ -74,7 +108,22 @@ class CSPACE_EXPORT SvgCanvas {
   double height_px_;
   double margin_px_;
   std::vector<std::vector<std::string>> layers_;
+  std::vector<Label> labels_;
+  std::string title_;
+  std::vector<LegendEntry> legend_;
 };
+
+/// One SVG document of several canvases side by side, `columns` to a row, under a common
+/// title (e.g. one panel per heading). InvalidArgument when `panels` is empty or columns < 1.
+CSPACE_EXPORT std::string svg_panels(const std::vector<SvgCanvas>& panels, std::size_t columns,
+                                     std::string_view title = {});
+
+/// A point inside a polygon (with holes) at which to write its name: the middle of the longest
+/// horizontal run through its interior, so a label of a non-convex or holed obstacle stands on
+/// the obstacle (its centroid or box centre may lie outside it). Computed in doubles; for a
+/// polygon thinner than rounding, a vertex.
+CSPACE_EXPORT Point2 label_point(const std::vector<Point2>& outer,
+                                 const std::vector<std::vector<Point2>>& holes);
 
 /// Default styles used by draw_scene() and the apps.
 struct SvgPalette {
@@ -89,10 +138,11 @@ struct SvgPalette {
   SvgStyle goal{"#c0392b", "white", 1.5, 1.0, ""};          ///< goal marker
 };
 
-/// A canvas for `scene` with its bounds, enclosures, obstacles (labelled with their names),
-/// the robot at start and goal, and the start and goal markers. Apps add their own layers.
-/// The view is `view` when given, else extent(scene).
+/// A canvas for `scene` with its bounds, enclosures, obstacles (labelled with their names,
+/// inside each obstacle), the robot at start and goal, the start and goal markers, and a legend
+/// entry for each kind drawn. Apps add their own layers, legend entries and title.
+/// The view is `view` when given, else extent(scene); the picture is `width_px` wide.
 CSPACE_EXPORT SvgCanvas draw_scene(const Scene& scene, const SvgPalette& palette = {},
-                                   const std::optional<Box2>& view = std::nullopt);
+                                   const std::optional<Box2>& view = std::nullopt, double width_px = 800.0);
 
 }  // namespace cspace

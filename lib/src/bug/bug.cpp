@@ -30,7 +30,9 @@ using detail::FT;
 // is left at most once per m-line crossing), so reaching it is a broken invariant.
 constexpr std::size_t kMaxEvents = 100000;
 
+// For the walk's decisions (which way round is shorter); the reported lengths are exact sums.
 double length(const CPoint& a, const CPoint& b) { return std::sqrt(CGAL::to_double(CGAL::squared_distance(a, b))); }
+mpq_class squared_length(const CPoint& a, const CPoint& b) { return mpq_class(CGAL::exact(CGAL::squared_distance(a, b))); }
 Point2 approx(const CPoint& p) { return detail::to_point2(p); }
 
 using detail::BugWedge;
@@ -54,7 +56,7 @@ class Run {
       : w_(world), start_(start), goal_(goal), options_(options) {}
 
   BugResult go() {
-    result_.distance = length(start_, goal_);
+    result_.distance = detail::nearest_root_sum({{1, squared_length(start_, goal_)}});
     count_crossings();
     CPoint q = start_;
     add_point(q);
@@ -80,23 +82,25 @@ class Run {
   }
 
  private:
+  // Lengths and the bound as the doubles nearest their exact values (sums of square roots).
   void finish() {
-    double bound = result_.distance;
+    result_.length = detail::nearest_root_sum(trace_terms_);
+    std::vector<detail::RootTerm> bound{{1, squared_length(start_, goal_)}};
     for (std::size_t k = 0; k < met_.size(); ++k) {
-      const double p = w_.obstacle_perimeter(met_[k]);
-      result_.perimeters.push_back(p);
+      result_.perimeters.push_back(w_.obstacle_perimeter(met_[k]));
       const int n = crossings_.count(met_[k]) ? crossings_.at(met_[k]) : 0;
       result_.crossings.push_back(n);
-      bound += options_.algorithm == BugAlgorithm::bug1 ? 1.5 * p : 0.5 * n * p;
+      const mpq_class weight = options_.algorithm == BugAlgorithm::bug1 ? mpq_class(3, 2) : mpq_class(n, 2);
+      w_.add_perimeter_terms(met_[k], weight, bound);
     }
-    result_.bound = bound;
-    result_.bound_holds = result_.length <= bound * (1 + 1e-12) + 1e-12;
+    result_.bound = detail::nearest_root_sum(bound);
+    result_.bound_holds = result_.length <= result_.bound * (1 + 1e-12) + 1e-12;
   }
 
   void add_point(const CPoint& p) {
     if (!exact_trace_.empty()) {
       if (exact_trace_.back() == p) return;
-      result_.length += length(exact_trace_.back(), p);
+      trace_terms_.push_back({1, squared_length(exact_trace_.back(), p)});
     }
     exact_trace_.push_back(p);
     result_.trace.push_back(approx(p));
@@ -249,7 +253,7 @@ class Run {
     if (best_at > perimeter - best_at) back = reverse(from_h, h);
     CSPACE_ASSERT(walk_to(back, best), "the boundary point closest to the goal lies on the loop just walked");
     if (w_.blocked(best, goal_)) {
-      return fail_leave("Bug 1: the goal direction is blocked at the boundary point closest to the goal");
+      return fail_leave("the goal direction is blocked at the boundary point closest to the goal");
     }
     return best;
   }
@@ -283,7 +287,7 @@ class Run {
         if (x == c.at) continue;  // handled as the end of the previous piece (or it is h)
         if (is_hit) {
           add_point(h);
-          return fail_leave("Bug 2: back at the hit point without a way to leave");
+          return fail_leave("back at the hit point without a way to leave");
         }
         if (CGAL::squared_distance(x, goal_) < hd && !w_.blocked(x, goal_)) {
           add_point(x);
@@ -356,6 +360,7 @@ class Run {
   const BugOptions options_;
   BugResult result_;
   std::vector<CPoint> exact_trace_;
+  std::vector<detail::RootTerm> trace_terms_;  // the exact squared length of every trace segment
   std::vector<std::size_t> met_;  // obstacles met, in order
   std::map<std::size_t, int> crossings_;
 };

@@ -13,9 +13,25 @@
 namespace cspace::detail {
 namespace {
 
-double length(const CPoint& a, const CPoint& b) { return std::sqrt(CGAL::to_double(CGAL::squared_distance(a, b))); }
+mpq_class squared_length(const CPoint& a, const CPoint& b) { return mpq_class(CGAL::exact(CGAL::squared_distance(a, b))); }
 
 }  // namespace
+
+void BugWorld::add_perimeter_terms(std::size_t k, const mpq_class& weight, std::vector<RootTerm>& terms) const {
+  for (std::size_t r : obstacle_rings_.at(k)) {
+    for (const mpq_class& s : rings_[r].squares) terms.push_back({weight, s});
+  }
+}
+
+// Each obstacle's perimeter from its rings' exact edge lengths (after the rings are assigned).
+void BugWorld::sum_perimeters() {
+  obstacle_perimeters_.assign(obstacle_rings_.size(), 0.0);
+  for (std::size_t k = 0; k < obstacle_rings_.size(); ++k) {
+    std::vector<RootTerm> terms;
+    add_perimeter_terms(k, 1, terms);
+    obstacle_perimeters_[k] = nearest_root_sum(terms);
+  }
+}
 
 void BugWorld::build_rings() {
   for (std::size_t r = 0; r < boundary_.rings().size(); ++r) {
@@ -26,7 +42,12 @@ void BugWorld::build_rings() {
       out.v.push_back(boundary_.node(node).exact);
       if (boundary_.node(node).wedges.size() > 1) shared_[node].emplace_back(r, i);
     }
-    for (std::size_t i = 0; i < out.size(); ++i) out.perimeter += length(out.v[i], out.at(i + 1));
+    std::vector<RootTerm> terms;
+    for (std::size_t i = 0; i < out.size(); ++i) {
+      out.squares.push_back(squared_length(out.v[i], out.at(i + 1)));
+      terms.push_back({1, out.squares.back()});
+    }
+    out.perimeter = nearest_root_sum(terms);
     vertex_count_ += out.size();
     rings_.push_back(std::move(out));
   }
@@ -37,9 +58,10 @@ BugWorld::BugWorld(const Boundary& boundary, const std::vector<std::size_t>& rin
   CSPACE_ASSERT(ring_obstacle.size() == rings_.size(), "one obstacle per ring");
   for (std::size_t r = 0; r < rings_.size(); ++r) {
     rings_[r].obstacle = ring_obstacle[r];
-    if (obstacle_perimeters_.size() <= ring_obstacle[r]) obstacle_perimeters_.resize(ring_obstacle[r] + 1, 0.0);
-    obstacle_perimeters_[ring_obstacle[r]] += rings_[r].perimeter;
+    if (obstacle_rings_.size() <= ring_obstacle[r]) obstacle_rings_.resize(ring_obstacle[r] + 1);
+    obstacle_rings_[ring_obstacle[r]].push_back(r);
   }
+  sum_perimeters();
 }
 
 BugWorld::BugWorld(const Boundary& boundary, const Region& free) : boundary_(boundary) {
@@ -51,8 +73,9 @@ BugWorld::BugWorld(const Boundary& boundary, const Region& free) : boundary_(bou
   if (free.impl().polygons.size() == 1 && shared_.empty()) {
     for (std::size_t r = 0; r < rings_.size(); ++r) {
       rings_[r].obstacle = r;
-      obstacle_perimeters_.push_back(rings_[r].perimeter);
+      obstacle_rings_.push_back({r});
     }
+    sum_perimeters();
     return;
   }
   // Otherwise the pieces of (a box around everything) minus the free region; each ring lies on
@@ -65,8 +88,9 @@ BugWorld::BugWorld(const Boundary& boundary, const Region& free) : boundary_(bou
                       {Decimal::from_double(std::ceil(box.xmax()) + 1), Decimal::from_double(std::ceil(box.ymax()) + 1)}};
   const Region outside = Region::box(big).subtracted(free);
   const auto& pieces = outside.impl().polygons;
-  obstacle_perimeters_.assign(pieces.size(), 0.0);
-  for (BugRing& r : rings_) {
+  obstacle_rings_.assign(pieces.size(), {});
+  for (std::size_t ri = 0; ri < rings_.size(); ++ri) {
+    BugRing& r = rings_[ri];
     const CPoint probe = CGAL::midpoint(r.v[0], r.v[1]);
     bool assigned = false;
     for (std::size_t k = 0; k < pieces.size() && !assigned; ++k) {
@@ -76,12 +100,13 @@ BugWorld::BugWorld(const Boundary& boundary, const Region& free) : boundary_(bou
       }
       if (on) {
         r.obstacle = k;
-        obstacle_perimeters_[k] += r.perimeter;
+        obstacle_rings_[k].push_back(ri);
         assigned = true;
       }
     }
     CSPACE_ASSERT(assigned, "every boundary ring bounds a piece of the outside");
   }
+  sum_perimeters();
 }
 
 const std::vector<std::pair<std::size_t, std::size_t>>* BugWorld::occurrences(const CPoint& p) const {

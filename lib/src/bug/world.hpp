@@ -6,6 +6,7 @@
 #pragma once
 
 #include "boundary/boundary.hpp"
+#include "detail/rational.hpp"
 
 #include <map>
 #include <utility>
@@ -16,7 +17,8 @@ namespace cspace::detail {
 /// A boundary loop as exact points, the free region on its left going forward.
 struct BugRing {
   std::vector<CPoint> v;
-  double perimeter = 0;
+  std::vector<mpq_class> squares;  ///< exact squared length of edge i (v[i] to v[i + 1])
+  double perimeter = 0;            ///< the nearest double of the exact perimeter
   std::size_t obstacle = 0;  ///< the connected piece of the outside it bounds
   std::size_t size() const { return v.size(); }
   const CPoint& at(std::size_t i) const { return v[i % v.size()]; }
@@ -44,6 +46,8 @@ class BugWorld {
   const Boundary& boundary() const { return boundary_; }
   const std::vector<BugRing>& rings() const { return rings_; }
   double obstacle_perimeter(std::size_t k) const { return obstacle_perimeters_[k]; }
+  /// Adds weight·(obstacle k's exact perimeter) to a sum of square roots, edge by edge.
+  void add_perimeter_terms(std::size_t k, const mpq_class& weight, std::vector<RootTerm>& terms) const;
   std::size_t vertex_count() const { return vertex_count_; }
   /// Where the boundary passes through a point more than once (obstacles meeting at a vertex):
   /// its occurrences as (ring, vertex index); null at every other point.
@@ -62,9 +66,11 @@ class BugWorld {
 
  private:
   void build_rings();
+  void sum_perimeters();
   const Boundary& boundary_;
   std::vector<BugRing> rings_;
   std::vector<double> obstacle_perimeters_;
+  std::vector<std::vector<std::size_t>> obstacle_rings_;  // the rings of each obstacle
   std::map<int, std::vector<std::pair<std::size_t, std::size_t>>> shared_;  // by node id
   std::size_t vertex_count_ = 0;
 };

@@ -197,7 +197,7 @@ Region Region::box(const ExactBox2& b) {
 
 bool Region::empty() const { return impl_->polygons.empty(); }
 
-double Region::area() const { return CGAL::to_double(exact_area(impl_->polygons)); }
+double Region::area() const { return detail::nearest_double(exact_area(impl_->polygons)); }
 
 std::size_t Region::components() const { return impl_->polygons.size(); }
 
@@ -290,7 +290,7 @@ Relation relate(const Region& a, const Region& b) {
     const CPolygon& pb = b.impl().polygons[0].outer_boundary();
     const Contact c = convex_contact(pa, pb);
     if (c != Contact::overlapping) return {c, 0.0};
-    return {c, CGAL::to_double(area_within_convex(a, pb))};
+    return {c, detail::nearest_double(area_within_convex(a, pb))};
   }
   if (a.is_convex() || b.is_convex()) {
     // One convex side (a rectangle obstacle, a convex C-obstacle): clipping the other side is
@@ -299,7 +299,7 @@ Relation relate(const Region& a, const Region& b) {
     const Region& convex = a.is_convex() ? a : b;
     const Region& other = a.is_convex() ? b : a;
     const FT area = area_within_convex(other, convex.impl().polygons[0].outer_boundary());
-    if (area > 0) return {Contact::overlapping, CGAL::to_double(area)};
+    if (area > 0) return {Contact::overlapping, detail::nearest_double(area)};
     return {boundaries_meet(a, b) ? Contact::touching : Contact::disjoint, 0.0};
   }
   const Region common = a.intersected(b);

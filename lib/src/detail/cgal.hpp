@@ -33,7 +33,11 @@ CPolygonWithHoles to_cgal(const PolygonWithHoles& polygon);
 /// ON_BOUNDED_SIDE inside, ON_BOUNDARY on a ring, ON_UNBOUNDED_SIDE outside or in a hole. The
 /// one exact point-in-polygon test the library's modules share.
 CGAL::Bounded_side bounded_side(const CPolygonWithHoles& polygon, const CPoint& q);
-/// Nearest double point of an exact point.
-inline Point2 to_point2(const CPoint& p) { return {CGAL::to_double(p.x()), CGAL::to_double(p.y())}; }
+/// The double nearest to an exact number (CGAL::to_double gives an approximation that can be
+/// an ulp off, printing 3.000000000000001 for 3): the interval when it is a single double, else
+/// the exact value rounded to nearest.
+double nearest_double(const FT& x);
+/// The nearest double point of an exact point, coordinate by coordinate.
+inline Point2 to_point2(const CPoint& p) { return {nearest_double(p.x()), nearest_double(p.y())}; }
 
 }  // namespace cspace::detail

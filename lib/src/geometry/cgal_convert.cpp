@@ -1,7 +1,10 @@
 // SPDX-License-Identifier: MIT
 // Decimal -> CGAL exact numbers.
+#include "detail/assert.hpp"
 #include "detail/cgal.hpp"
 #include "detail/rational.hpp"
+
+#include <mpfr.h>
 
 #include <cmath>
 #include <cstdint>
@@ -40,6 +43,61 @@ double nearest_double(const mpq_class& q) {
   std::int64_t bits = 0;
   std::memcpy(&bits, &toward_zero, sizeof bits);
   return (bits & 1) == 0 ? toward_zero : away;
+}
+
+double nearest_double(const FT& x) {
+  const std::pair<double, double> interval = CGAL::to_interval(x);
+  if (interval.first == interval.second) return interval.first;
+  return nearest_double(mpq_class(CGAL::exact(x)));
+}
+
+double nearest_root_sum(const std::vector<RootTerm>& terms) {
+  // Terms whose root is rational (w·√s with s a square of a rational: a 3-4-5 segment, an
+  // axis-parallel one) are summed exactly; the rest are irrational, and a sum of positive
+  // multiples of irrational square roots is irrational (square roots of distinct square-free
+  // integers are linearly independent over the rationals), so it is never a double nor a tie
+  // between two, and evaluating it ever more precisely decides its rounding.
+  mpq_class rational = 0;
+  std::vector<const RootTerm*> irrational;
+  for (const RootTerm& t : terms) {
+    CSPACE_ASSERT(sgn(t.weight) >= 0 && sgn(t.square) >= 0, "root-sum terms are not negative");
+    if (sgn(t.weight) == 0 || sgn(t.square) == 0) continue;
+    mpq_class s = t.square;
+    s.canonicalize();
+    if (mpz_perfect_square_p(s.get_num_mpz_t()) != 0 && mpz_perfect_square_p(s.get_den_mpz_t()) != 0) {
+      mpz_class num, den;
+      mpz_sqrt(num.get_mpz_t(), s.get_num_mpz_t());
+      mpz_sqrt(den.get_mpz_t(), s.get_den_mpz_t());
+      rational += t.weight * mpq_class(num, den);
+    } else {
+      irrational.push_back(&t);
+    }
+  }
+  rational.canonicalize();
+  if (irrational.empty()) return nearest_double(rational);
+  // Every operand is ≥ 0 and every operation rounds to nearest, so each term carries a relative
+  // error ≤ 4·2^-p, and the sum (n additions more) one ≤ (n + 4)·2^-p ≤ 2^(bits(2n + 2) + 1 - p):
+  // mpfr_can_round then says whether that error bound settles the double.
+  const mpz_class count(static_cast<unsigned long>(2 * irrational.size() + 2));
+  const long slack = static_cast<long>(mpz_sizeinbase(count.get_mpz_t(), 2)) + 1;
+  for (mpfr_prec_t prec = 128; prec <= 8192; prec *= 2) {
+    mpfr_t sum, term, weight;
+    mpfr_inits2(prec, sum, term, weight, static_cast<mpfr_ptr>(nullptr));
+    mpfr_set_q(sum, rational.get_mpq_t(), MPFR_RNDN);
+    for (const RootTerm* t : irrational) {
+      mpfr_set_q(term, t->square.get_mpq_t(), MPFR_RNDN);
+      mpfr_sqrt(term, term, MPFR_RNDN);
+      mpfr_set_q(weight, t->weight.get_mpq_t(), MPFR_RNDN);
+      mpfr_mul(term, term, weight, MPFR_RNDN);
+      mpfr_add(sum, sum, term, MPFR_RNDN);
+    }
+    const bool decided = mpfr_can_round(sum, prec - slack, MPFR_RNDN, MPFR_RNDZ, 53 + 1) != 0;
+    const double result = decided ? mpfr_get_d(sum, MPFR_RNDN) : 0.0;
+    mpfr_clears(sum, term, weight, static_cast<mpfr_ptr>(nullptr));
+    if (decided) return result;
+  }
+  CSPACE_ASSERT(false, "8,192 bits decide the nearest double of an irrational sum of square roots");
+  return 0;
 }
 
 FT to_ft(const Decimal& d) {

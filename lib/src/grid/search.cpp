@@ -4,6 +4,7 @@
 #include <cspace/error.hpp>
 #include <cspace/grid.hpp>
 
+#include "detail/rational.hpp"
 #include "grid/heuristic_node.hpp"
 
 #include <algorithm>
@@ -81,8 +82,10 @@ struct GridSearch::Impl {
   std::vector<std::uint8_t> closed;
   std::vector<std::int32_t> heap;  // binary heap of cells, (f, -g) ascending
   std::uint32_t generation = 0;
+  bool octile;
 
-  Impl(const GridMap& m, const GridMoves& moves) : width(m.width()), height(m.height()), grid(m, moves) {
+  Impl(const GridMap& m, const GridMoves& moves)
+      : width(m.width()), height(m.height()), grid(m, moves), octile(moves.octile) {
     const std::size_t n = grid.free.size();
     g.resize(n);
     f.resize(n);
@@ -238,6 +241,16 @@ GridPath GridSearch::search(const Cell& start, const Cell& goal, const Heuristic
       result.cells.push_back({v % width - 1, v / width - 1});
     }
     std::reverse(result.cells.begin(), result.cells.end());
+    // The cost as the double nearest a + b·√2 (a straight moves, b diagonal ones under octile
+    // costs), not the search's running sum of rounded √2s.
+    if (impl_->octile) {
+      long straight = 0, diagonal = 0;
+      for (std::size_t i = 1; i < result.cells.size(); ++i) {
+        const bool both = result.cells[i].x != result.cells[i - 1].x && result.cells[i].y != result.cells[i - 1].y;
+        (both ? diagonal : straight) += 1;
+      }
+      result.cost = detail::nearest_root_sum({{mpq_class(straight), 1}, {mpq_class(diagonal), 2}});
+    }
   }
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return result;

@@ -235,7 +235,8 @@ class SceneParser {
     }
     once(seen);
     seen.token = line_->tokens[1];
-    target = Placement{{number(1), number(2)}, arguments() == 3 ? number(3) : Decimal()};
+    target = Placement{{number(1), number(2)}, arguments() == 3 ? number(3) : Decimal(),
+                       SourceLocation{path_, line_->number, line_->tokens[1].column}};
   }
 
   const std::string& path_;

@@ -16,7 +16,7 @@ namespace {
 
 constexpr std::size_t kLayers = static_cast<std::size_t>(SvgLayer::labels) + 1;
 constexpr const char* kLayerIds[kLayers] = {"bounds", "cobstacles", "obstacles",
-                                            "overlaps", "graph-edges", "paths",
+                                            "overlaps", "graph-edges", "halos", "paths",
                                             "robots", "markers", "labels"};
 
 // Text as XML character data: the five special characters escaped, and whatever XML 1.0 cannot
@@ -74,7 +74,108 @@ double nice_length(double limit) {
   return power;
 }
 
+constexpr double kTitlePx = 28.0;
+constexpr double kLegendRowPx = 16.0;
+constexpr double kSwatchPx = 18.0;
+
+// Estimated width of text in a sans-serif font: about 0.6 em a Latin letter, 1 em a wide
+// (East Asian) character. Used to keep labels apart and lay out the legend.
+double text_px(std::string_view text, double size_px) {
+  double em = 0;
+  for (std::size_t i = 0; i < text.size();) {
+    const detail::CodePoint c = detail::decode_utf8(text, i);
+    em += c.value >= 0x1100 ? 1.0 : 0.6;
+    i += c.length > 0 ? c.length : 1;
+  }
+  return em * size_px;
+}
+
+double legend_entry_px(const std::string& text) { return kSwatchPx + 6 + text_px(text, 11.0) + 18; }
+
+template <class Entry>
+std::vector<std::vector<std::size_t>> legend_rows(const std::vector<Entry>& entries, double total_w) {
+  std::vector<std::vector<std::size_t>> rows(1);
+  double x = 30.0;
+  for (std::size_t k = 0; k < entries.size(); ++k) {
+    const double w = legend_entry_px(entries[k].text);
+    if (!rows.back().empty() && x + w > total_w - 10) {
+      rows.emplace_back();
+      x = 30.0;
+    }
+    rows.back().push_back(k);
+    x += w;
+  }
+  return rows;
+}
+
+// A title line, shrunk to fit `width` when long.
+std::string title_text(const std::string& text, double x, double y, double width, double size, bool centred) {
+  const double fit = (width - 20) / std::max(1.0, text_px(text, 1.0));
+  const double s = std::max(7.0, std::min(size, fit));
+  return "<text x=\"" + num(x) + "\" y=\"" + num(y) + "\" font-size=\"" + num(s) + "\" font-weight=\"bold\"" +
+         (centred ? " text-anchor=\"middle\"" : "") + ">" + escape(text) + "</text>";
+}
+
+std::string swatch(SvgSwatch kind, const SvgStyle& style, double x, double y) {
+  switch (kind) {
+    case SvgSwatch::area: {
+      SvgStyle s = style;
+      if (s.stroke == "none" && s.fill == "none") s.stroke = "black";
+      return "<rect x=\"" + num(x) + "\" y=\"" + num(y - 6) + "\" width=\"" + num(kSwatchPx) + "\" height=\"12\"" +
+             style_attr(s) + "/>";
+    }
+    case SvgSwatch::line:
+      return "<line x1=\"" + num(x) + "\" y1=\"" + num(y) + "\" x2=\"" + num(x + kSwatchPx) + "\" y2=\"" + num(y) + "\"" +
+             style_attr(style) + "/>";
+    case SvgSwatch::marker:
+      return "<circle cx=\"" + num(x + kSwatchPx / 2) + "\" cy=\"" + num(y) + "\" r=\"5\"" + style_attr(style) + "/>";
+  }
+  return {};
+}
+
 }  // namespace
+
+// Labels in the order given, each at its own spot unless that overlaps one placed before: then
+// at the nearest of a ring of spots around it that is free (or its own spot, if none is).
+std::string SvgCanvas::placed_labels(const std::vector<Label>& labels) {
+  struct Box {
+    double x0, y0, x1, y1;
+    bool meets(const Box& o) const { return x0 < o.x1 && o.x0 < x1 && y0 < o.y1 && o.y0 < y1; }
+  };
+  std::vector<Box> placed;
+  std::string out;
+  for (const Label& l : labels) {
+    const double w = text_px(l.text, l.size_px), h = l.size_px;
+    // Anchor (text start or centre) and baseline of the label's own spot.
+    const double ax = l.centred ? l.at_px.x() : l.at_px.x() + 4;
+    const double by = l.centred ? l.at_px.y() + h / 3 : l.at_px.y() - 4;
+    auto box_at = [&](double dx, double dy) {
+      const double left = (l.centred ? ax - w / 2 : ax) + dx;
+      return Box{left - 1, by + dy - h, left + w + 1, by + dy + h * 0.25};
+    };
+    double best_dx = 0, best_dy = 0;
+    bool free = false;
+    for (int ring = 0; ring <= 6 && !free; ++ring) {
+      for (int k = 0; k < (ring == 0 ? 1 : 8) && !free; ++k) {
+        static constexpr double kDir[8][2] = {{0, -1}, {0, 1}, {1, 0}, {-1, 0}, {1, -1}, {-1, -1}, {1, 1}, {-1, 1}};
+        const double dx = ring == 0 ? 0 : kDir[k][0] * ring * (w / 2 + 2);
+        const double dy = ring == 0 ? 0 : kDir[k][1] * ring * (h + 1);
+        const Box b = box_at(dx, dy);
+        bool clear = true;
+        for (const Box& p : placed) clear = clear && !b.meets(p);
+        if (clear) {
+          free = true;
+          best_dx = dx;
+          best_dy = dy;
+        }
+      }
+    }
+    placed.push_back(box_at(best_dx, best_dy));
+    out += "<text x=\"" + num(ax + best_dx) + "\" y=\"" + num(by + best_dy) + "\" font-size=\"" + num(l.size_px) + "\"" +
+           (l.centred ? " text-anchor=\"middle\"" : "") + ">" + escape(l.text) + "</text>\n";
+  }
+  return out;
+}
 
 SvgCanvas::SvgCanvas(const Box2& view, double width_px)
     : view_(view), width_px_(width_px), margin_px_(30.0), layers_(kLayers) {
@@ -152,12 +253,16 @@ void SvgCanvas::marker(SvgLayer layer, const Point2& at, double radius_px, const
 }
 
 void SvgCanvas::label(const Point2& at, std::string_view text, double size_px, bool centred) {
-  const Point2 p = to_px(at);
-  const std::string position =
-      centred ? "x=\"" + num(p.x()) + "\" y=\"" + num(p.y() + size_px / 3) + "\" text-anchor=\"middle\""
-              : "x=\"" + num(p.x() + 4) + "\" y=\"" + num(p.y() - 4) + "\"";
-  add(SvgLayer::labels, "<text " + position + " font-size=\"" + num(size_px) + "\">" +
-                            escape(text) + "</text>");
+  labels_.push_back({to_px(at), std::string(text), size_px, centred});
+}
+
+void SvgCanvas::title(std::string_view text) { title_ = std::string(text); }
+
+void SvgCanvas::legend(SvgSwatch swatch, const SvgStyle& style, std::string_view text) {
+  for (const LegendEntry& e : legend_) {
+    if (e.text == text) return;
+  }
+  legend_.push_back({swatch, style, std::string(text)});
 }
 
 void SvgCanvas::robot(const Polygon& body, const Pose2& pose, const SvgStyle& style) {
@@ -171,18 +276,30 @@ void SvgCanvas::robot(const Polygon& body, const Pose2& pose, const SvgStyle& st
   polygon(SvgLayer::robots, placed, {}, style);
 }
 
-std::string SvgCanvas::str() const {
+double SvgCanvas::top_px() const { return title_.empty() ? 0.0 : kTitlePx; }
+
+// Legend rows: entries flow left to right and wrap at the picture's width.
+double SvgCanvas::legend_px() const {
+  if (legend_.empty()) return 0.0;
+  return kLegendRowPx * static_cast<double>(legend_rows(legend_, width_px_ + 2 * margin_px_).size()) + 8.0;
+}
+
+Point2 SvgCanvas::size_px() const {
+  return {width_px_ + 2 * margin_px_, top_px() + height_px_ + 2 * margin_px_ + legend_px()};
+}
+
+std::string SvgCanvas::body(std::string_view id_prefix) const {
   const double total_w = width_px_ + 2 * margin_px_;
-  const double total_h = height_px_ + 2 * margin_px_;
-  std::string out = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
-  out += "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + num(total_w) + "\" height=\"" +
-         num(total_h) + "\" viewBox=\"0 0 " + num(total_w) + " " + num(total_h) +
-         "\" font-family=\"sans-serif\">\n";
-  out += "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
+  std::string out = "<rect width=\"" + num(total_w) + "\" height=\"" + num(size_px().y()) + "\" fill=\"white\"/>\n";
+  if (!title_.empty()) out += title_text(title_, total_w / 2, 19.0, total_w, 14.0, true) + "\n";
+  out += "<g transform=\"translate(0," + num(top_px()) + ")\">\n";
+  const std::string prefix(id_prefix);
   for (std::size_t i = 0; i < kLayers; ++i) {
-    if (layers_[i].empty()) continue;
-    out += std::string("<g id=\"") + kLayerIds[i] + "\">\n";
+    const bool labels = i == static_cast<std::size_t>(SvgLayer::labels);
+    if (layers_[i].empty() && !(labels && !labels_.empty())) continue;
+    out += "<g id=\"" + escape(prefix) + kLayerIds[i] + "\">\n";
     for (const std::string& e : layers_[i]) out += e + "\n";
+    if (labels) out += placed_labels(labels_);
     out += "</g>\n";
   }
   // Scale bar along the bottom margin: a round world length about a quarter of the width.
@@ -192,12 +309,116 @@ std::string SvgCanvas::str() const {
   const double y0 = margin_px_ + height_px_ + 18.0;
   char text[64];
   std::snprintf(text, sizeof text, "%g", length);
-  out += "<g id=\"scale-bar\"><line x1=\"" + num(x0) + "\" y1=\"" + num(y0) + "\" x2=\"" +
+  out += "<g id=\"" + escape(prefix) + "scale-bar\"><line x1=\"" + num(x0) + "\" y1=\"" + num(y0) + "\" x2=\"" +
          num(x0 + length * scale_) + "\" y2=\"" + num(y0) +
          "\" stroke=\"black\" stroke-width=\"2\"/><text x=\"" + num(x0 + length * scale_ + 6) +
-         "\" y=\"" + num(y0 + 4) + "\" font-size=\"11\">" + text + " units</text></g>\n";
+         "\" y=\"" + num(y0 + 4) + "\" font-size=\"11\">" + text + (length == 1 ? " unit" : " units") + "</text></g>\n";
+  if (!legend_.empty()) {
+    out += "<g id=\"" + escape(prefix) + "legend\">\n";
+    const auto rows = legend_rows(legend_, total_w);
+    double y = margin_px_ + height_px_ + margin_px_ + 10.0;
+    for (const auto& row : rows) {
+      double x = margin_px_;
+      for (std::size_t k : row) {
+        const LegendEntry& e = legend_[k];
+        out += swatch(e.swatch, e.style, x, y) + "<text x=\"" + num(x + kSwatchPx + 6) + "\" y=\"" + num(y + 4) +
+               "\" font-size=\"11\">" + escape(e.text) + "</text>\n";
+        x += legend_entry_px(e.text);
+      }
+      y += kLegendRowPx;
+    }
+    out += "</g>\n";
+  }
+  out += "</g>\n";
+  return out;
+}
+
+std::string SvgCanvas::str() const {
+  const Point2 size = size_px();
+  std::string out = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
+  out += "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + num(size.x()) + "\" height=\"" + num(size.y()) +
+         "\" viewBox=\"0 0 " + num(size.x()) + " " + num(size.y()) + "\" font-family=\"sans-serif\">\n";
+  if (!title_.empty()) out += "<title>" + escape(title_) + "</title>\n";
+  out += body();
   out += "</svg>\n";
   return out;
+}
+
+std::string svg_panels(const std::vector<SvgCanvas>& panels, std::size_t columns, std::string_view title) {
+  if (panels.empty() || columns < 1) throw InvalidArgument("svg_panels needs at least one panel and one column");
+  columns = std::min(columns, panels.size());
+  double cell_w = 0, cell_h = 0;
+  for (const SvgCanvas& p : panels) {
+    cell_w = std::max(cell_w, p.size_px().x());
+    cell_h = std::max(cell_h, p.size_px().y());
+  }
+  const std::size_t rows = (panels.size() + columns - 1) / columns;
+  const double top = title.empty() ? 0.0 : kTitlePx + 4;
+  const double total_w = cell_w * static_cast<double>(columns), total_h = top + cell_h * static_cast<double>(rows);
+  std::string out = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
+  out += "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + num(total_w) + "\" height=\"" + num(total_h) +
+         "\" viewBox=\"0 0 " + num(total_w) + " " + num(total_h) + "\" font-family=\"sans-serif\">\n";
+  if (!title.empty()) out += "<title>" + escape(title) + "</title>\n";
+  out += "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
+  if (!title.empty()) out += title_text(std::string(title), total_w / 2, 20.0, total_w, 15.0, true) + "\n";
+  for (std::size_t i = 0; i < panels.size(); ++i) {
+    const double x = cell_w * static_cast<double>(i % columns), y = top + cell_h * static_cast<double>(i / columns);
+    out += "<g id=\"panel-" + std::to_string(i + 1) + "\" transform=\"translate(" + num(x) + "," + num(y) + ")\">\n";
+    out += panels[i].body("p" + std::to_string(i + 1) + "-");
+    out += "</g>\n";
+  }
+  out += "</svg>\n";
+  return out;
+}
+
+Point2 label_point(const std::vector<Point2>& outer, const std::vector<std::vector<Point2>>& holes) {
+  if (outer.empty()) throw InvalidArgument("label_point needs a polygon");
+  // Scan lines between vertex heights (never through a vertex), crossings by the even-odd rule.
+  std::vector<double> heights;
+  auto add_heights = [&](const std::vector<Point2>& ring) {
+    for (const Point2& p : ring) heights.push_back(p.y());
+  };
+  add_heights(outer);
+  for (const auto& h : holes) add_heights(h);
+  std::sort(heights.begin(), heights.end());
+  heights.erase(std::unique(heights.begin(), heights.end()), heights.end());
+  // Lines at the middle and quarter heights of every band between consecutive vertex heights;
+  // a run scores its width, capped by four times its line's distance from the band's edges (so
+  // a label is not centred on a sliver or against an edge).
+  struct Line {
+    double y, clearance;
+  };
+  std::vector<Line> lines;
+  for (std::size_t i = 0; i + 1 < heights.size(); ++i) {
+    const double band = heights[i + 1] - heights[i];
+    for (double f : {0.5, 0.25, 0.75}) lines.push_back({heights[i] + band * f, band * std::min(f, 1 - f)});
+  }
+  Point2 best = outer.front();
+  double best_width = -1;
+  std::vector<double> xs;
+  for (const Line& line : lines) {
+    const double y = line.y;
+    if (!(y > heights.front() && y < heights.back())) continue;
+    xs.clear();
+    auto cross = [&](const std::vector<Point2>& ring) {
+      for (std::size_t i = 0; i < ring.size(); ++i) {
+        const Point2& a = ring[i];
+        const Point2& b = ring[(i + 1) % ring.size()];
+        if ((a.y() < y) != (b.y() < y)) xs.push_back(a.x() + (y - a.y()) / (b.y() - a.y()) * (b.x() - a.x()));
+      }
+    };
+    cross(outer);
+    for (const auto& h : holes) cross(h);
+    std::sort(xs.begin(), xs.end());
+    for (std::size_t i = 0; i + 1 < xs.size(); i += 2) {
+      const double score = std::min(xs[i + 1] - xs[i], 4 * line.clearance);
+      if (score > best_width) {
+        best_width = score;
+        best = {(xs[i] + xs[i + 1]) / 2, y};
+      }
+    }
+  }
+  return best;
 }
 
 }  // namespace cspace

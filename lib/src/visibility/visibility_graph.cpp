@@ -387,7 +387,9 @@ ShortestPath VisibilityGraph::shortest_path(const ExactPoint2& start, const Exac
     return result;
   }
   result.status = PathStatus::found;
-  result.length = distance[t];
+  // The reported length is the nearest double of the exact sum (the search's sum of rounded
+  // edge lengths can be off in the last places).
+  std::vector<detail::RootTerm> lengths;
   auto node_of = [&](std::size_t v) -> const vis::Node& {
     return v < n ? *m.vertex_nodes[v] : extra[v - n];
   };
@@ -395,11 +397,18 @@ ShortestPath VisibilityGraph::shortest_path(const ExactPoint2& start, const Exac
   for (std::size_t v = t;; v = predecessor[v]) {
     // A start or goal at a vertex reaches it by an edge of length zero: list the point once.
     const vis::Node& here = node_of(v);
-    if (!previous || here.qx != previous->qx || here.qy != previous->qy) result.points.push_back(approx(here));
+    if (!previous || here.qx != previous->qx || here.qy != previous->qy) {
+      result.points.push_back(approx(here));
+      if (previous) {
+        const mpq_class dx = here.qx - previous->qx, dy = here.qy - previous->qy;
+        lengths.push_back({1, dx * dx + dy * dy});
+      }
+    }
     previous = &here;
     if (v == s) break;
   }
   std::reverse(result.points.begin(), result.points.end());
+  result.length = detail::nearest_root_sum(lengths);
   return result;
 }
 
