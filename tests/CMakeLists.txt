@@ -42,6 +42,7 @@ add_executable(cspace_internal_tests
   internal/test_boundary.cpp
   internal/test_bug_walker.cpp
   internal/test_node.cpp
+  internal/test_rounding.cpp
   internal/test_visibility_oracle.cpp
 )
 target_link_libraries(cspace_internal_tests PRIVATE cspace_objects GTest::gtest_main)

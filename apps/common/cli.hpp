@@ -71,7 +71,14 @@ inline CLI::Validator whole_number(long lo, long hi) {
         if (v < lo || v > hi) return "must be from " + std::to_string(lo) + " to " + std::to_string(hi) + ", got " + text;
         return {};
       },
-      "INT");
+      "in [" + std::to_string(lo) + " - " + std::to_string(hi) + "]");
+}
+
+// A bound as short text: 1, 0.5.
+inline std::string shortest_number(double v) {
+  std::ostringstream out;
+  out << v;
+  return out.str();
 }
 
 /// A CLI11 validator: the text is a finite number of at least `lo` ("'abc' is not a number").
@@ -81,14 +88,10 @@ inline CLI::Validator real_number(double lo = -HUGE_VAL) {
         char* end = nullptr;
         const double v = std::strtod(text.c_str(), &end);
         if (text.empty() || *end != '\0' || !std::isfinite(v)) return "'" + text + "' is not a number";
-        if (v < lo) {
-          std::ostringstream bound;
-          bound << lo;
-          return "must be at least " + bound.str() + ", got " + text;
-        }
+        if (v < lo) return "must be at least " + shortest_number(lo) + ", got " + text;
         return {};
       },
-      "NUMBER");
+      std::isfinite(lo) ? ">= " + shortest_number(lo) : std::string());
 }
 
 /// A CLI11 validator: the text is one of `names` ("'fast' is not one of naive, sweep, reduced").
@@ -100,7 +103,7 @@ inline CLI::Validator one_of(std::vector<std::string> names) {
         }
         return "'" + text + "' is not one of " + either(names, ", ");
       },
-      "{" + either(names, ",") + "}");
+      "{" + CLI::detail::join(names, ",") + "}");
 }
 
 namespace detail {

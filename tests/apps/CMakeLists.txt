@@ -251,3 +251,83 @@ add_test(NAME app.svg_render_check_can_fail
           ${PROJECT_SOURCE_DIR}/tests/data/render-differs.svg)
 set_tests_properties(app.svg_render_check_can_fail PROPERTIES
   PASS_REGULAR_EXPRESSION "FAIL [^\n]*render-differs.svg: 200 x 100, [0-9.]+% of pixels differ")
+
+# One error format: FILE:LINE:COL for what a file says, APP: error: for the rest; every usage
+# error exits 2 with the --help hint.
+set(TDATA ${PROJECT_SOURCE_DIR}/tests/data)
+cspace_app_test(errors.start_option_in_obstacle --exit 1 --empty-stdout
+  --stderr "visgraph: error: --start (3.5, 5) is inside obstacle 'A'"
+  -- ${VISGRAPH} ${DATA}/env1.scene --start 3.5 5)
+cspace_app_test(errors.cannot_write --exit 1 --empty-stdout
+  --stderr "visgraph: error: cannot write /nonexistent-dir/x.svg: No such file or directory"
+  -- ${VISGRAPH} ${DATA}/env1.scene --svg /nonexistent-dir/x.svg)
+cspace_app_test(errors.file_start_in_cobstacle --exit 1 --empty-stdout
+  --stderr "cspace-start-blocked.scene:7:7: error: start (2.6, 5) is inside the C-obstacle of 'A'"
+  -- ${VISGRAPH} ${TDATA}/cspace-start-blocked.scene)
+cspace_app_test(errors.thetas_not_whole --exit 2 --empty-stdout
+  --stderr "cspace-overlap: error: --thetas: 'four' is not a whole number" --stderr "Run with --help for more information."
+  -- ${OVERLAP} ${DATA}/env1.scene --thetas four)
+cspace_app_test(errors.theta_not_a_number --exit 2 --empty-stdout --stderr "visgraph: error: --theta: 'abc' is not a number"
+  -- ${VISGRAPH} ${DATA}/env1.scene --theta abc)
+cspace_app_test(errors.unknown_subcommand --exit 2 --empty-stdout
+  --stderr "cspace-grid: error: unknown subcommand 'foo': the subcommands are plan, audit and scen"
+  -- ${GRID} foo)
+cspace_app_test(errors.no_subcommand --exit 2 --empty-stdout --stderr "a subcommand is required: plan, audit or scen"
+  -- ${GRID})
+cspace_app_test(errors.unknown_option --exit 2 --empty-stdout --stderr "cspace-bug: error: unknown option or extra argument: --frob"
+  -- ${BUG} ${DATA}/env1.scene --frob)
+cspace_app_test(errors.bad_method --exit 2 --empty-stdout --stderr "--method: 'fast' is not one of naive, sweep, reduced"
+  -- ${VISGRAPH} ${DATA}/env1.scene --method fast)
+cspace_app_test(errors.weight_below_one --exit 2 --empty-stdout --stderr "--weight: must be at least 1, got 0.5"
+  -- ${GRID} plan ${MAI}/arena.map --start 1 1 --goal 2 2 --weight 0.5)
+cspace_app_test(errors.cell_not_whole --exit 2 --empty-stdout --stderr "--start: 'a' is not a whole number"
+  -- ${GRID} plan ${MAI}/arena.map --start 1 a --goal 2 2)
+cspace_app_test(errors.grid_blocked_start --exit 1 --empty-stdout --stderr "cspace-grid: error: --start (0, 0) is blocked"
+  -- ${GRID} plan ${MAI}/arena.map --start 0 0 --goal 20 24)
+cspace_app_test(errors.no_start_is_usage --exit 2 --empty-stdout
+  --stderr "visgraph: error: ${DATA}/l-room.poly has no start or goal" --stderr "Run with --help"
+  -- ${VISGRAPH} ${DATA}/l-room.poly)
+cspace_app_test(errors.unknown_output_format --exit 2 --empty-stdout --absent x.png
+  --stderr "cspace-convert: error: cannot tell the output format of 'x.png' from its extension"
+  -- ${CONVERT} ${DATA}/env1.scene -o x.png)
+cspace_app_test(errors.headings_differ_at_goal_line --exit 1 --empty-stdout
+  --stderr "turning.scene:" --stderr ": error: the scene's start heading (0) and goal heading (90) differ"
+  -- ${VISGRAPH} ${TURNING})
+
+# Settings are visible: defaults in --help, the search's settings and path, the audit's columns,
+# what WKT drops.
+cspace_app_test(settings.help_defaults --exit 0 --stdout "{naive,sweep,reduced}=sweep" --stdout "=astar"
+  -- ${VISGRAPH} --help)
+cspace_app_test(settings.grid_help_defaults --exit 0 --stdout "=octile" --stdout "=1.5" -- ${GRID} plan --help)
+cspace_app_test(settings.grid_plan --exit 0
+  --stdout "settings: 4-connected, uniform costs, corner cutting off, wastar with heuristic manhattan, weight 2"
+  --stdout "start (1, 11), goal (20, 24)" --stdout "path: (1, 11) "
+  -- ${GRID} plan ${MAI}/arena.map --start 1 11 --goal 20 24 --connectivity 4 --cost uniform --search wastar
+     --heuristic manhattan --weight 2)
+cspace_app_test(settings.audit_columns --exit 0 --stdout "columns: k = connectivity"
+  --stdout "con = consistent" -- ${GRID} audit ${MAI}/arena.map --goal 24 24)
+cspace_app_test(settings.wkt_drops --exit 0 --stdout "POLYGON"
+  --stderr "cspace-convert: note: WKT cannot hold the bounds, the start, the goal and the obstacle names"
+  -- ${CONVERT} ${DATA}/env1.scene --to wkt)
+cspace_app_test(settings.scene_drops_nothing --exit 0 --stdout "rect A 3 3 1 4" -- ${CONVERT} ${DATA}/env1.scene)
+
+# Exact numbers print exactly: the hit point on x = 3 is (3, 0.48125), not an ulp off; lengths
+# are the nearest doubles of the exact sums (Python's decimal at 60 digits: 2√13 + 2√5 for env1).
+cspace_app_test(exact.hit_point --exit 0 --stdout "H1 (3, 0.48125)  L1 (4, 0.54375)" --stdout "D = 9.61873172512884,"
+  -- ${BUG} ${TDATA}/hit-on-x3.scene)
+cspace_app_test(exact.times_in_ms --exit 0 --stdout " ms (visibility " -- ${VISGRAPH} ${DATA}/env1.scene)
+
+# Smaller: the .scen's map not beside it, plurals, compare's --svg before the subcommand, a
+# failure reason said once.
+cspace_app_test(scen.map_not_beside --exit 2 --empty-stdout
+  --stderr "the scenarios' map 'maps/dao/arena.map' is not beside" --stderr "give --map FILE"
+  -- ${GRID} scen ${WORK}/scen.map_not_beside/arena.map.scen)
+file(MAKE_DIRECTORY ${WORK}/scen.map_not_beside)
+file(COPY ${MAI}/arena.map.scen DESTINATION ${WORK}/scen.map_not_beside)
+cspace_app_test(plurals.one_hit --exit 0 --stdout "1 hit, 1 leave" -- ${BUG} ${DATA}/bug-u.scene)
+cspace_app_test(plurals.one_pair --exit 0 --stdout "(2 obstacles, 1 pair)" --stdout "1 candidate pair;"
+  -- ${OVERLAP} ${DATA}/env1.scene --robot-rect 2 2)
+cspace_app_test(bug.svg_before_compare --exit 0 --xml both.svg --stdout "shorter:"
+  -- ${BUG} --svg both.svg compare ${DATA}/bug-u.scene)
+cspace_app_test(bug.reason_once --exit 0 --stdout "Bug 1: no path: the goal direction is blocked"
+  -- ${BUG} ${TDATA}/ring.scene --algorithm bug1)

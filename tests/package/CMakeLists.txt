@@ -6,3 +6,6 @@ add_test(NAME package.find_package
     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/work
     -DSCENE=${PROJECT_SOURCE_DIR}/data/env1.scene
     -P ${CMAKE_CURRENT_SOURCE_DIR}/run.cmake)
+add_test(NAME package.default_build_type
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/build-type
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/build-type.cmake)
