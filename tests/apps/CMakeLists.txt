@@ -232,9 +232,12 @@ cspace_json_test(grid_audit cspace-grid-audit ${GRID} audit ${MAI}/arena.map --g
 cspace_json_test(grid_scen cspace-grid-scen ${GRID} scen ${MAI}/arena.map.scen --json)
 
 # Every app on every bad input file.
-add_test(NAME app.bad_inputs
-  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check-bad-inputs.sh ${BAD} $<TARGET_FILE_DIR:cspace-convert>
-          ${PROJECT_SOURCE_DIR}/tests/data/movingai/arena.map ${WORK}/bad_inputs)
+# In three shares that ctest runs side by side.
+foreach(k 1 2 3)
+  add_test(NAME app.bad_inputs.${k}
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check-bad-inputs.sh ${BAD} $<TARGET_FILE_DIR:cspace-convert>
+            ${PROJECT_SOURCE_DIR}/tests/data/movingai/arena.map ${WORK}/bad_inputs.${k} ${k}/3)
+endforeach()
 
 # Pictures explain themselves (titles, legends, every heading, the robot analysed) and render
 # alike in a browser (headless Chromium) and in librsvg; the render check fails on a picture
@@ -249,6 +252,8 @@ add_test(NAME app.svg_pictures
 add_test(NAME app.svg_render_check_can_fail
   COMMAND ${CSPACE_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check-render.py ${WORK}/render_can_fail
           ${PROJECT_SOURCE_DIR}/tests/data/render-differs.svg)
+# A headless browser takes seconds a picture: labelled slow (CI runs them; --quick skips them).
+set_tests_properties(app.svg_pictures app.svg_render_check_can_fail PROPERTIES LABELS slow)
 set_tests_properties(app.svg_render_check_can_fail PROPERTIES
   PASS_REGULAR_EXPRESSION "FAIL [^\n]*render-differs.svg: 200 x 100, [0-9.]+% of pixels differ")
 

@@ -22,21 +22,24 @@ done
 mkdir -p "$dir" && cd "$dir" || exit 1
 for f in "${absent[@]}" "${exists[@]}" "${xml[@]}"; do rm -f "$f"; done
 
-out=$(mktemp) err=$(mktemp)
+# Few processes per check (bash builtins for the text checks): the suite runs hundreds.
+out=.check-app.stdout err=.check-app.stderr
 trap 'rm -f "$out" "$err"' EXIT
 timeout 120 "$@" >"$out" 2>"$err"
 status=$?
+stdout_text=$(<"$out") stderr_text=$(<"$err")
 fail=0
 complain() { echo "FAIL: $*"; fail=1; }
 [ "$status" -eq "$expect_exit" ] || complain "exit status $status, expected $expect_exit"
-for t in "${stderr_has[@]}"; do grep -qF -- "$t" "$err" || complain "stderr lacks: $t"; done
-for t in "${stdout_has[@]}"; do grep -qF -- "$t" "$out" || complain "stdout lacks: $t"; done
+for t in "${stderr_has[@]}"; do [[ $stderr_text == *"$t"* ]] || complain "stderr lacks: $t"; done
+for t in "${stdout_has[@]}"; do [[ $stdout_text == *"$t"* ]] || complain "stdout lacks: $t"; done
 [ "$empty_stdout" -eq 0 ] || [ ! -s "$out" ] || complain "stdout is not empty"
 for f in "${absent[@]}"; do [ ! -e "$f" ] || complain "$f was created"; done
 for f in "${exists[@]}" "${xml[@]}"; do [ -s "$f" ] || complain "$f was not written"; done
 for f in "${xml[@]}"; do xmllint --noout "$f" || complain "$f is not well-formed XML"; done
 # Leftover temporary files from an interrupted atomic write.
-if ls -a . | grep -q '\.tmp-'; then complain "temporary files left behind"; fi
+shopt -s dotglob nullglob
+for f in .cspace-*.tmp; do complain "temporary file left behind: $f"; done
 if [ "$fail" -ne 0 ]; then
   echo "command: $*"
   echo "--- stdout"; head -c 4000 "$out"

@@ -3,9 +3,11 @@
 # Runs every app on every file of tests/data/bad/ that it reads and checks the contract: exit
 # status 1, the expected error (kept in NAME.expected) on stderr, nothing on stdout, and no
 # output file created.
-# check-bad-inputs.sh BAD_DIR APP_DIR ARENA_MAP WORK_DIR
+# check-bad-inputs.sh BAD_DIR APP_DIR ARENA_MAP WORK_DIR [K/M]
+# With K/M, only the K-th of M shares of the files (so ctest can run the shares side by side).
 set -u
-bad=$1 bin=$2 arena=$3 work=$4
+bad=$1 bin=$2 arena=$3 work=$4 shard=${5:-1/1}
+share=${shard%/*} shares=${shard#*/}
 check=$(dirname "$0")/check-app.sh
 mkdir -p "$work"
 cases=0 failures=0
@@ -19,8 +21,11 @@ run() {
     cat "$work/last.log"
   fi
 }
+index=0
 for file in "$bad"/*; do
   case $file in *.expected) continue ;; esac
+  index=$((index + 1))
+  [ $(((index - 1) % shares + 1)) -eq "$share" ] || continue
   expected=$(head -n 1 "$file.expected")
   case $file in
     *.scene | *.wkt | *.poly)
@@ -39,7 +44,8 @@ for file in "$bad"/*; do
       ;;
   esac
 done
-# A file that does not exist, for every app.
+# A file that does not exist, for every app (in the first share).
+[ "$share" -eq 1 ] || { echo "$((cases - failures)) passed, $failures failed"; [ "$failures" -eq 0 ]; exit; }
 missing="$work/no-such-file.scene"
 for app in "cspace-convert" "cspace-overlap" "visgraph --start 0 0 --goal 1 1" "cspace-bug --start 0 0 --goal 1 1"; do
   # shellcheck disable=SC2086

@@ -6,6 +6,7 @@
 #include <cspace/scene_io.hpp>
 
 #include "cspace/random_polygons.hpp"
+#include "trials.hpp"
 
 #include <gtest/gtest.h>
 
@@ -128,7 +129,8 @@ TEST(Bug, RandomWorldsKeepEveryProperty) {
   std::mt19937_64 rng(99);
   std::uniform_real_distribution<double> where(0.2, 11.8), centre(2.0, 10.0);
   int runs = 0, reached = 0, unreachable = 0;
-  for (int world = 0; world < 500; ++world) {
+  const int worlds = test::trials(500);
+  for (int world = 0; world < worlds; ++world) {
     Scene s;
     s.bounds = ExactBox2{{Decimal(0), Decimal(0)}, {Decimal(12), Decimal(12)}};
     const int count = 1 + world % 4;
@@ -194,9 +196,9 @@ TEST(Bug, RandomWorldsKeepEveryProperty) {
       unreachable += !reachable;
     }
   }
-  EXPECT_GE(runs, 500);
-  EXPECT_GT(reached, 300);
-  EXPECT_GT(unreachable, 20);
+  EXPECT_GE(runs, worlds);
+  EXPECT_GT(reached, worlds * 3 / 5);
+  EXPECT_GT(unreachable, worlds / 25);
 }
 
 TEST(Bug, AGoalOnAnEdgeReachedFromInsideCountsAsACrossing) {

@@ -5,6 +5,7 @@
 #include <cspace/scene_io.hpp>
 
 #include "cspace/random_polygons.hpp"
+#include "trials.hpp"
 
 #include <gtest/gtest.h>
 
@@ -110,7 +111,7 @@ TEST(GridMap, RasterizeMatchesPerCellOracle) {
   std::mt19937_64 rng(2024);
   std::uniform_int_distribution<int> half_units(-2, 17);
   int blocked_cells = 0;
-  for (int trial = 0; trial < 150; ++trial) {
+  for (int trial = 0, n = test::trials(150); trial < n; ++trial) {
     Scene scene;
     scene.bounds = ExactBox2{{Decimal(0), Decimal(0)}, {Decimal(8), Decimal(6)}};
     const Decimal cell = trial % 3 == 0 ? Decimal(1) : (trial % 3 == 1 ? Decimal::parse("0.5") : Decimal::parse("0.7"));

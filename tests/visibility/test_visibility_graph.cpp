@@ -4,6 +4,7 @@
 #include <cspace/visibility_graph.hpp>
 
 #include "cspace/random_polygons.hpp"
+#include "trials.hpp"
 
 #include <gtest/gtest.h>
 
@@ -198,7 +199,8 @@ Scene random_scene(std::mt19937_64& rng, int kind) {
 TEST(VisibilityGraph, SweepAndNaiveGiveIdenticalEdgesOnRandomDegenerateScenes) {
   std::mt19937_64 rng(42);
   std::size_t edges = 0, pinches = 0;
-  for (int trial = 0; trial < 300; ++trial) {
+  const int n = test::trials(300);
+  for (int trial = 0; trial < n; ++trial) {
     const Scene s = random_scene(rng, trial);
     const VisibilityGraph naive(s, {VisibilityMethod::naive, {}, 0.0});
     const VisibilityGraph sweep(s, {VisibilityMethod::sweep, {}, 0.0});
@@ -218,8 +220,8 @@ TEST(VisibilityGraph, SweepAndNaiveGiveIdenticalEdgesOnRandomDegenerateScenes) {
     }
     pinches += trial % 4 == 2;
   }
-  EXPECT_GT(edges, 10000u);
-  EXPECT_GT(pinches, 50u);
+  EXPECT_GT(edges, 10000u * static_cast<std::size_t>(n) / 300);
+  EXPECT_GT(pinches, 50u * static_cast<std::size_t>(n) / 300);
 }
 
 TEST(VisibilityGraph, ReducedAndFullGraphsGiveTheSameShortestPaths) {
