@@ -147,10 +147,10 @@ std::string comparison(const Options& o, const BugResult& b1, const BugResult& b
   char line[256];
   std::ostringstream out;
   out << "scene: " << o.scene << " (following with the obstacle on the " << (o.right ? "right" : "left") << ")\n";
-  std::snprintf(line, sizeof line, "%-22s %-16s %-16s\n", "", "Bug 1", "Bug 2");
+  std::snprintf(line, sizeof line, "%-22s %-20s %s\n", "", "Bug 1", "Bug 2");
   out << line;
   auto row = [&](const char* what, const std::string& a, const std::string& b) {
-    std::snprintf(line, sizeof line, "%-22s %-16s %-16s\n", what, a.c_str(), b.c_str());
+    std::snprintf(line, sizeof line, "%-22s %-20s %s\n", what, a.c_str(), b.c_str());
     out << line;
   };
   auto num = [](double v) { return shortest(v); };

@@ -336,3 +336,11 @@ cspace_app_test(bug.svg_before_compare --exit 0 --xml both.svg --stdout "shorter
   -- ${BUG} --svg both.svg compare ${DATA}/bug-u.scene)
 cspace_app_test(bug.reason_once --exit 0 --stdout "Bug 1: no path: the goal direction is blocked"
   -- ${BUG} ${TDATA}/ring.scene --algorithm bug1)
+# The audit's worst cell: h and h* as the doubles nearest 11 + 3√2 and 7 + 19√2 (Python's decimal
+# at 60 digits), equal where the heuristic is exact (the running sums differ in the last place).
+cspace_app_test(exact.audit_values --exit 0 --stdout "(21, 10) h=15.242640687119286 h*=15.242640687119286"
+  --stdout "(46, 1) h=45 h*=33.8700576850888" -- ${GRID} audit ${MAI}/arena.map --goal 24 24 --all)
+
+# Every `$ app …` example in docs/*.md prints what the doc shows (times masked).
+add_test(NAME docs.examples
+  COMMAND ${CSPACE_SYSTEM_PYTHON} ${PROJECT_SOURCE_DIR}/scripts/docs-examples --check $<TARGET_FILE_DIR:visgraph>)

@@ -127,6 +127,30 @@ double Heuristic::Node::evaluate(int dx, int dy) const {
   return 0.0;
 }
 
+void Heuristic::Node::exact_terms(int dx, int dy, const mpq_class& weight, std::vector<detail::RootTerm>& out) const {
+  const int hi = std::max(dx, dy), lo = std::min(dx, dy);
+  switch (kind) {
+    case Kind::zero: return;
+    case Kind::manhattan: out.push_back({weight * (dx + dy), 1}); return;
+    case Kind::chebyshev: out.push_back({weight * hi, 1}); return;
+    case Kind::octile:  // max + (√2 - 1)·min = (max - min) + min·√2
+      out.push_back({weight * (hi - lo), 1});
+      out.push_back({weight * lo, 2});
+      return;
+    case Kind::euclidean:
+      out.push_back({weight, mpq_class(static_cast<long>(dx) * dx + static_cast<long>(dy) * dy)});
+      return;
+    case Kind::scaled: a->exact_terms(dx, dy, weight / mpq_class(divisor), out); return;
+    case Kind::max: (a->evaluate(dx, dy) >= b->evaluate(dx, dy) ? a : b)->exact_terms(dx, dy, weight, out); return;
+  }
+}
+
+double Heuristic::Node::nearest(int dx, int dy) const {
+  std::vector<detail::RootTerm> terms;
+  exact_terms(dx < 0 ? -dx : dx, dy < 0 ? -dy : dy, 1, terms);
+  return detail::nearest_root_sum(terms);
+}
+
 Heuristic Heuristic::parse(std::string_view name) { return Heuristic(Parser(name).parse()); }
 
 double Heuristic::operator()(int dx, int dy) const { return node_->evaluate(dx < 0 ? -dx : dx, dy < 0 ? -dy : dy); }

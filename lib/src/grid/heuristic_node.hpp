@@ -4,7 +4,10 @@
 
 #include <cspace/grid.hpp>
 
+#include "detail/rational.hpp"
+
 #include <memory>
+#include <vector>
 
 namespace cspace {
 
@@ -14,6 +17,11 @@ struct Heuristic::Node {
   double divisor = 1.0;
   std::shared_ptr<const Node> a, b;
   double evaluate(int dx, int dy) const;  // dx, dy >= 0
+  /// Adds weight·h(dx, dy) as exact terms w·√s (dx, dy >= 0); a max takes the child whose
+  /// double value is larger; the divisor of H/K is taken as the exact value of its double.
+  void exact_terms(int dx, int dy, const mpq_class& weight, std::vector<detail::RootTerm>& out) const;
+  /// The double nearest h(dx, dy)'s exact value (for reports; searches use evaluate()).
+  double nearest(int dx, int dy) const;
 };
 
 }  // namespace cspace

@@ -269,10 +269,14 @@ std::size_t GridSearch::memory_bytes() const {
          m.stamp.capacity() * sizeof(std::uint32_t) + m.closed.capacity();
 }
 
-std::vector<double> cost_to_go(const GridMap& map, const GridMoves& moves, const Cell& goal) {
-  check_cell(map, goal, "goal");
-  const Padded grid(map, moves);
+namespace {
+
+// Reverse Dijkstra from the goal over the padded grid; with `counts`, also the number of moves
+// and of diagonal moves of each cell's best path (for its exact cost a + b·√2).
+std::vector<double> reverse_dijkstra(const Padded& grid, const Cell& goal,
+                                     std::vector<std::pair<std::int32_t, std::int32_t>>* counts) {
   std::vector<double> dist(grid.free.size(), kInf);
+  if (counts) counts->assign(grid.free.size(), {0, 0});
   using Item = std::pair<double, std::size_t>;
   std::priority_queue<Item, std::vector<Item>, std::greater<Item>> open;
   const std::size_t t = grid.index(goal.x, goal.y);
@@ -290,9 +294,19 @@ std::vector<double> cost_to_go(const GridMap& map, const GridMoves& moves, const
       if (d + move.cost < dist[to]) {
         dist[to] = d + move.cost;
         open.push({dist[to], to});
+        if (counts) (*counts)[to] = {(*counts)[n].first + 1, (*counts)[n].second + (move.dx != 0 && move.dy != 0)};
       }
     }
   }
+  return dist;
+}
+
+}  // namespace
+
+std::vector<double> cost_to_go(const GridMap& map, const GridMoves& moves, const Cell& goal) {
+  check_cell(map, goal, "goal");
+  const Padded grid(map, moves);
+  const std::vector<double> dist = reverse_dijkstra(grid, goal, nullptr);
   std::vector<double> out(static_cast<std::size_t>(map.width()) * static_cast<std::size_t>(map.height()));
   for (int y = 0; y < map.height(); ++y) {
     for (int x = 0; x < map.width(); ++x) out[static_cast<std::size_t>(y) * map.width() + x] = dist[grid.index(x, y)];
@@ -302,8 +316,14 @@ std::vector<double> cost_to_go(const GridMap& map, const GridMoves& moves, const
 
 HeuristicAudit audit(const GridMap& map, const GridMoves& moves, const Cell& goal, const Heuristic& heuristic) {
   constexpr double kTolerance = 1e-9;
-  const std::vector<double> hstar = cost_to_go(map, moves, goal);
+  check_cell(map, goal, "goal");
   const Padded grid(map, moves);
+  std::vector<std::pair<std::int32_t, std::int32_t>> counts;
+  const std::vector<double> padded_hstar = reverse_dijkstra(grid, goal, &counts);
+  std::vector<double> hstar(static_cast<std::size_t>(map.width()) * static_cast<std::size_t>(map.height()));
+  for (int y = 0; y < map.height(); ++y) {
+    for (int x = 0; x < map.width(); ++x) hstar[static_cast<std::size_t>(y) * map.width() + x] = padded_hstar[grid.index(x, y)];
+  }
   HeuristicAudit a;
   double worst_gap = -kInf, worst_excess = -kInf;
   auto at = [&](int x, int y) { return hstar[static_cast<std::size_t>(y) * map.width() + x]; };
@@ -342,6 +362,14 @@ HeuristicAudit audit(const GridMap& map, const GridMoves& moves, const Cell& goa
     }
   }
   a.worst_excess = std::isfinite(worst_excess) ? worst_excess : 0.0;
+  // The worst cell's values as the doubles nearest their exact values (h* = a + b·√2 from the
+  // moves of its best path under octile costs; the running sums above can be an ulp off).
+  if (a.reachable > 0) {
+    const auto [steps, diagonal] = counts[grid.index(a.worst_cell.x, a.worst_cell.y)];
+    a.worst_hstar = moves.octile ? detail::nearest_root_sum({{mpq_class(steps - diagonal), 1}, {mpq_class(diagonal), 2}})
+                                 : static_cast<double>(steps);
+    a.worst_h = heuristic.node().nearest(a.worst_cell.x - goal.x, a.worst_cell.y - goal.y);
+  }
   return a;
 }
 
