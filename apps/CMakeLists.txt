@@ -28,4 +28,7 @@ cspace_set_warnings(cspace-bug)
 set(CSPACE_APPS cspace-convert cspace-overlap visgraph cspace-grid cspace-bug)
 file(RELATIVE_PATH cspace_bin_to_lib "/prefix/${CMAKE_INSTALL_BINDIR}" "/prefix/${CMAKE_INSTALL_LIBDIR}")
 set_target_properties(${CSPACE_APPS} PROPERTIES INSTALL_RPATH "$ORIGIN/${cspace_bin_to_lib}")
+# `cmake --build build --target cspace_apps`: the library and every app, built in parallel
+# (what scripts/demo needs).
+add_custom_target(cspace_apps DEPENDS ${CSPACE_APPS})
 install(TARGETS cspace-convert cspace-overlap visgraph cspace-grid cspace-bug RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
