@@ -12,6 +12,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -67,7 +68,9 @@ inline CLI::Validator whole_number(long lo, long hi) {
         char* end = nullptr;
         errno = 0;
         const long v = std::strtol(text.c_str(), &end, 10);
-        if (text.empty() || *end != '\0' || errno == ERANGE) return "'" + text + "' is not a whole number";
+        const bool digits = !text.empty() && (std::isdigit(static_cast<unsigned char>(text[0])) || text[0] == '-' || text[0] == '+');
+        if (!digits || *end != '\0') return "'" + text + "' is not a whole number";
+        if (errno == ERANGE) return "must be from " + std::to_string(lo) + " to " + std::to_string(hi) + ", got " + text;
         if (v < lo || v > hi) return "must be from " + std::to_string(lo) + " to " + std::to_string(hi) + ", got " + text;
         return {};
       },
@@ -87,11 +90,19 @@ inline CLI::Validator real_number(double lo = -HUGE_VAL) {
       [lo](std::string& text) -> std::string {
         char* end = nullptr;
         const double v = std::strtod(text.c_str(), &end);
-        if (text.empty() || *end != '\0' || !std::isfinite(v)) return "'" + text + "' is not a number";
+        if (text.empty() || std::isspace(static_cast<unsigned char>(text[0])) || *end != '\0' || !std::isfinite(v)) {
+          return "'" + text + "' is not a number";
+        }
         if (v < lo) return "must be at least " + shortest_number(lo) + ", got " + text;
         return {};
       },
       std::isfinite(lo) ? ">= " + shortest_number(lo) : std::string());
+}
+
+/// A CLI11 validator for a file name: not empty.
+inline CLI::Validator file_name() {
+  return CLI::Validator([](std::string& text) -> std::string { return text.empty() ? "an empty file name" : std::string(); },
+                        "");
 }
 
 /// A CLI11 validator: the text is one of `names` ("'fast' is not one of naive, sweep, reduced").
@@ -120,18 +131,23 @@ inline std::string usage_message(const CLI::App& app, int argc, char** argv, con
       known.push_back(s->get_name());
     }
     if (!any_parsed) {
-      // The first word that is not an option (nor an option's value we can recognise).
-      for (int i = 1; i < argc; ++i) {
-        const std::string word = argv[i];
-        if (word.empty() || word[0] == '-') continue;
-        return "unknown subcommand '" + word + "': the subcommands are " + either(known, " and ");
+      // The subcommand comes first: a first word that is not an option names an unknown one.
+      if (argc > 1 && argv[1][0] != '-' && argv[1][0] != '\0') {
+        return "unknown subcommand '" + std::string(argv[1]) + "': the subcommands are " + either(known, " and ");
       }
       if (std::string(e.what()).find("subcommand") != std::string::npos) {
-        return "a subcommand is required: " + either(known);
+        return "a subcommand is required, before its options: " + either(known);
       }
     }
   }
   std::string what = e.what();
+  // CLI11's counting messages, in words.
+  if (what.find("At Most 1 required but received") != std::string::npos) {
+    return what.substr(0, what.find(':')) + ": given more than once";
+  }
+  if (what.find("1 required") != std::string::npos && what.find("missing") != std::string::npos) {
+    return what.substr(0, what.find(':')) + ": needs a value";
+  }
   for (const char* prefix : {"The following argument was not expected: ", "The following arguments were not expected: "}) {
     if (what.rfind(prefix, 0) == 0) {
       const std::string rest = what.substr(std::string(prefix).size());
@@ -148,8 +164,21 @@ inline std::string usage_message(const CLI::App& app, int argc, char** argv, con
 /// cspace::ParseError prints `FILE:LINE:COL: error: …`, another cspace::Error `APP: error: …`,
 /// and both return 1; a cspace::InternalError prints `APP: internal error: …` and returns 3.
 /// Output files are written by `body` only after all work succeeded.
+namespace detail {
+
+// An empty list as a default says nothing in --help ("=[]"): drop it, in every subcommand too.
+inline void drop_empty_defaults(CLI::App& app) {
+  for (CLI::Option* o : app.get_options()) {
+    if (o->get_default_str() == "[]") o->default_str("");
+  }
+  for (CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; })) drop_empty_defaults(*sub);
+}
+
+}  // namespace detail
+
 inline int run(CLI::App& app, int argc, char** argv, const std::function<int()>& body) {
   const std::string name = app.get_name();
+  detail::drop_empty_defaults(app);
   auto usage = [&](const std::string& message) {
     std::cerr << name << ": error: " << message << "\nRun with --help for more information.\n";
     return kExitBadUsage;
@@ -164,7 +193,14 @@ inline int run(CLI::App& app, int argc, char** argv, const std::function<int()>&
     return usage(detail::usage_message(app, argc, argv, e));
   }
   try {
-    return body();
+    const int status = body();
+    // A report that cannot be written (a full disk, a closed pipe) is an error, not a success.
+    std::cout.flush();
+    if (!std::cout) {
+      std::cerr << name << ": error: cannot write standard output\n";
+      return kExitBadInput;
+    }
+    return status;
   } catch (const UsageError& e) {
     return usage(e.what());
   } catch (const cspace::ParseError& e) {
@@ -177,6 +213,10 @@ inline int run(CLI::App& app, int argc, char** argv, const std::function<int()>&
     std::cerr << name << ": error: out of memory\n";
     return kExitBadInput;
   } catch (const cspace::InternalError& e) {
+    std::cerr << name << ": internal error: " << e.what() << '\n';
+    return kExitInternalError;
+  } catch (const std::exception& e) {
+    // Anything else is a bug in cspace too (a library below it failing unexpectedly).
     std::cerr << name << ": internal error: " << e.what() << '\n';
     return kExitInternalError;
   }

@@ -18,6 +18,7 @@ namespace cspace::apps {
 /// `1000000000.0000035` for a point 3.5e-6 from 1e9 (where ten significant digits would print
 /// `1000000000` and hide the feature).
 inline std::string shortest(double v) {
+  if (v == 0) return "0";  // and not "-0"
   char buf[400];
   const double a = v < 0 ? -v : v;
   // Plain digits for everyday magnitudes (2000000000, not 2e+09), scientific beyond them.

@@ -4,6 +4,8 @@
 
 #include <cspace/cspace.hpp>
 
+#include "cli.hpp"
+
 #include <CLI/CLI.hpp>
 
 #include <iostream>
@@ -59,7 +61,8 @@ struct RobotOptions {
 inline void add_robot_options(CLI::App& app, RobotOptions& o) {
   auto* file = app.add_option("--robot", o.file,
                               "robot file: any scene file with a 'robot' statement (e.g. data/robots/box.scene); "
-                              "default: the scene's own robot, else a point");
+                              "default: the scene's own robot, else a point")
+                   ->check(file_name());
   auto* rect = app.add_option("--robot-rect", o.rect, "a W x H box robot centred on its reference point")
                    ->expected(2)
                    ->type_name("W H")

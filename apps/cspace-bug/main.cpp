@@ -3,6 +3,7 @@
 #include <cspace/cspace.hpp>
 
 #include "../common/cli.hpp"
+#include "../common/json.hpp"
 #include "../common/format.hpp"
 #include "../common/robot.hpp"
 
@@ -26,7 +27,7 @@ struct Options {
 };
 
 void add_common(CLI::App& app, Options& o) {
-  app.add_option("SCENE", o.scene, "scene file (.scene, .wkt or .poly)")->required();
+  app.add_option("SCENE", o.scene, "scene file (.scene, .wkt or .poly)")->required()->check(cspace::apps::file_name());
   app.add_option("--start", o.start, "start point (default: the scene's)")->expected(2)->allow_extra_args(false)->type_name("X Y")
       ->check(cspace::apps::decimal_number());
   app.add_option("--goal", o.goal, "goal point (default: the scene's)")->expected(2)->allow_extra_args(false)->type_name("X Y")
@@ -123,6 +124,20 @@ std::string picture(const Options& o, const Scene& scene, const ExactPoint2& sta
   }
   if (!r.hits.empty()) canvas.legend(SvgSwatch::marker, hit, std::string(second ? "Bug 1 " : "") + "hit points H1, H2, ...");
   if (!r.leaves.empty()) canvas.legend(SvgSwatch::marker, leave, std::string(second ? "Bug 1 " : "") + "leave points L1, L2, ...");
+  if (second) {
+    // Bug 2's contacts in its trace's colour, labelled H1', L1', ...
+    const SvgStyle hit2{"#8e44ad", "white", 1.0, 1.0, ""}, leave2{"white", "#8e44ad", 1.5, 1.0, ""};
+    for (std::size_t i = 0; i < second->hits.size(); ++i) {
+      canvas.marker(SvgLayer::markers, second->hits[i], 3.5, hit2, "Bug 2 H" + std::to_string(i + 1));
+      canvas.label(second->hits[i], "H" + std::to_string(i + 1) + "'", 11.0);
+    }
+    for (std::size_t i = 0; i < second->leaves.size(); ++i) {
+      canvas.marker(SvgLayer::markers, second->leaves[i], 3.5, leave2, "Bug 2 L" + std::to_string(i + 1));
+      canvas.label(second->leaves[i], "L" + std::to_string(i + 1) + "'", 11.0);
+    }
+    if (!second->hits.empty()) canvas.legend(SvgSwatch::marker, hit2, "Bug 2 hit points H1', H2', ...");
+    if (!second->leaves.empty()) canvas.legend(SvgSwatch::marker, leave2, "Bug 2 leave points L1', L2', ...");
+  }
   canvas.marker(SvgLayer::markers, start.approx(), 5.0, palette.start, "start");
   canvas.label(start.approx(), "start");
   canvas.marker(SvgLayer::markers, goal.approx(), 5.0, palette.goal, "goal");
@@ -160,8 +175,13 @@ std::string comparison(const Options& o, const BugResult& b1, const BugResult& b
   row("bound", num(b1.bound), num(b2.bound));
   row("bound holds", b1.bound_holds ? "yes" : "NO", b2.bound_holds ? "yes" : "NO");
   row("start-goal distance", num(b1.distance), num(b2.distance));
-  const char* shorter = b1.length < b2.length ? "Bug 1" : (b2.length < b1.length ? "Bug 2" : "neither");
-  out << "shorter: " << shorter << "\n";
+  const bool r1 = b1.status == PathStatus::found, r2 = b2.status == PathStatus::found;
+  if (r1 && r2) {
+    out << "shorter: " << (b1.length < b2.length ? "Bug 1" : (b2.length < b1.length ? "Bug 2" : "neither (equal lengths)")) << "\n";
+  } else {
+    out << "shorter: " << (r1 ? "Bug 1 (only it reached the goal)" : r2 ? "Bug 2 (only it reached the goal)" : "neither reached the goal")
+        << "\n";
+  }
   return out.str();
 }
 
@@ -178,10 +198,10 @@ int main(int argc, char** argv) {
   add_common(app, o);
   app.get_option("SCENE")->required(false);
   app.add_option("--algorithm", o.algorithm, "bug1 or bug2")->check(cspace::apps::one_of({"bug1", "bug2"}));
-  app.add_option("--svg", o.svg, "draw obstacles, the m-line, the trace and the hit and leave points");
+  app.add_option("--svg", o.svg, "draw obstacles, the m-line, the trace and the hit and leave points")->check(cspace::apps::file_name());
   auto* compare = app.add_subcommand("compare", "run Bug 1 and Bug 2 on the same problem and print them side by side");
-  compare->add_option("SCENE", c.scene, "scene file (.scene, .wkt or .poly); may also stand before 'compare'");
-  compare->add_option("--svg", c.svg, "draw both traces (Bug 1, then Bug 2) to this SVG file");
+  compare->add_option("SCENE", c.scene, "scene file (.scene, .wkt or .poly); may also stand before 'compare'")->check(cspace::apps::file_name());
+  compare->add_option("--svg", c.svg, "draw both traces (Bug 1, then Bug 2) to this SVG file")->check(cspace::apps::file_name());
   compare->fallthrough();  // --json, --right, --start, --goal after `compare` belong to the main command
   app.require_subcommand(0, 1);
 
@@ -198,7 +218,8 @@ int main(int argc, char** argv) {
     } else if (o.scene.empty()) {
       throw cspace::apps::UsageError("SCENE is required");
     }
-    Scene scene = read_scene_file(o.scene);
+    // The file's start or goal is checked only when it is the one used.
+    Scene scene = read_scene_file(o.scene, std::nullopt, ReadOptions{o.start.empty(), o.goal.empty()});
     cspace::apps::note_point_only(scene, "cspace-bug");
     ExactPoint2 start, goal;
     if (!endpoints(o, scene, start, goal)) {
@@ -209,7 +230,7 @@ int main(int argc, char** argv) {
       const BugResult b1 = checked(run_bug(scene, start, goal, {BugAlgorithm::bug1, side}), scene);
       const BugResult b2 = checked(run_bug(scene, start, goal, {BugAlgorithm::bug2, side}), scene);
       const std::string report =
-          o.json ? nlohmann::json{{"scene", o.scene}, {"bug1", to_json(b1, "bug1")}, {"bug2", to_json(b2, "bug2")}}.dump(2) + "\n"
+          o.json ? cspace::apps::json_text({{"scene", o.scene}, {"bug1", to_json(b1, "bug1")}, {"bug2", to_json(b2, "bug2")}})
                  : comparison(o, b1, b2);
       if (!o.svg.empty()) write_file_atomically(o.svg, picture(o, scene, start, goal, b1, &b2));
       std::cout << report;
@@ -217,7 +238,7 @@ int main(int argc, char** argv) {
     }
     const bool bug1 = o.algorithm == "bug1";
     const BugResult r = checked(run_bug(scene, start, goal, {bug1 ? BugAlgorithm::bug1 : BugAlgorithm::bug2, side}), scene);
-    const std::string report = o.json ? to_json(r, bug1 ? "bug1" : "bug2").dump(2) + "\n" : text(r, bug1 ? "Bug 1" : "Bug 2", bug1, o);
+    const std::string report = o.json ? cspace::apps::json_text(to_json(r, bug1 ? "bug1" : "bug2")) : text(r, bug1 ? "Bug 1" : "Bug 2", bug1, o);
     if (!o.svg.empty()) write_file_atomically(o.svg, picture(o, scene, start, goal, r, nullptr));
     std::cout << report;
     return 0;

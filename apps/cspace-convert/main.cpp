@@ -20,7 +20,12 @@ void note_dropped(const cspace::Scene& scene, cspace::SceneFormat format) {
   if (scene.robot) lost.push_back("the robot");
   if (scene.start) lost.push_back("the start");
   if (scene.goal) lost.push_back("the goal");
-  if (!scene.obstacles.empty()) lost.push_back(wkt ? "the obstacle names (they become P1, P2, ...)" : "the obstacle names (they become O1, O2, ...)");
+  // Names are lost unless they already are the ones the format gives (P1, P2, ... or O1, ...).
+  bool renamed = false;
+  for (std::size_t i = 0; i < scene.obstacles.size(); ++i) {
+    renamed = renamed || scene.obstacles[i].name != (wkt ? "P" : "O") + std::to_string(i + 1);
+  }
+  if (renamed) lost.push_back(wkt ? "the obstacle names (they become P1, P2, ...)" : "the obstacle names (they become O1, O2, ...)");
   if (lost.empty()) return;
   std::cerr << "cspace-convert: note: " << (wkt ? "WKT" : ".poly") << " cannot hold " << cspace::apps::either(lost, " and ")
             << "; they are left out\n";
@@ -38,12 +43,12 @@ int main(int argc, char** argv) {
   cspace::apps::show_defaults(app);
   std::string input, from, to, output, svg;
   const CLI::Validator formats = cspace::apps::one_of({"scene", "wkt", "poly"});
-  app.add_option("IN", input, "input file (.scene, .wkt or .poly)")->required();
+  app.add_option("IN", input, "input file (.scene, .wkt or .poly)")->required()->check(cspace::apps::file_name());
   app.add_option("--from", from, "input format (default: from the extension)")->check(formats);
   app.add_option("--to", to, "output format (default: from -o's extension, else scene)")
       ->check(formats);
-  app.add_option("-o,--output", output, "write the converted scene to this file");
-  app.add_option("--svg", svg, "draw the scene to this SVG file");
+  app.add_option("-o,--output", output, "write the converted scene to this file")->check(cspace::apps::file_name());
+  app.add_option("--svg", svg, "draw the scene to this SVG file")->check(cspace::apps::file_name());
 
   return cspace::apps::run(app, argc, argv, [&] {
     auto in_format = from.empty() ? std::nullopt : cspace::format_from_name(from);

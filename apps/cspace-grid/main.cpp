@@ -3,6 +3,7 @@
 #include <cspace/cspace.hpp>
 
 #include "../common/cli.hpp"
+#include "../common/json.hpp"
 #include "../common/format.hpp"
 #include "../common/robot.hpp"
 
@@ -27,7 +28,7 @@ struct MapOptions {
 };
 
 void add_map_options(CLI::App& sub, MapOptions& o, bool with_moves) {
-  sub.add_option("MAP", o.path, "map: MovingAI .map, plain ASCII, or a .scene (with --cell)")->required();
+  sub.add_option("MAP", o.path, "map: MovingAI .map, plain ASCII, or a .scene (with --cell)")->required()->check(cspace::apps::file_name());
   sub.add_option("--cell", o.cell, "cell size for rasterising a .scene (exact decimal)")
       ->check(cspace::apps::positive_decimal());
   if (!with_moves) return;
@@ -133,7 +134,7 @@ int run_audit(const MapOptions& o, const std::vector<int>& goal_xy, const std::s
       }
     }
   }
-  if (json) out << nlohmann::json{{"map", o.path}, {"goal", {goal.x, goal.y}}, {"audits", rows}}.dump(2) << "\n";
+  if (json) out << cspace::apps::json_text({{"map", o.path}, {"goal", {goal.x, goal.y}}, {"audits", rows}});
   std::cout << out.str();
   return 0;
 }
@@ -143,13 +144,32 @@ int run_audit(const MapOptions& o, const std::vector<int>& goal_xy, const std::s
 int run_scen(const std::string& scen_path, std::string map_path, const std::string& heuristic, bool json) {
   const std::vector<Scenario> scenarios = parse_scenarios(read_text_file(scen_path), scen_path);
   if (map_path.empty()) {
-    // The map the scenarios name, looked for beside the .scen file.
+    // The map the scenarios name (every row the same one): as written when absolute, else
+    // relative to the .scen file's folder, else by its file name beside the .scen file.
     const std::string named = scenarios.empty() ? std::string() : scenarios.front().map;
-    map_path = (std::filesystem::path(scen_path).parent_path() / std::filesystem::path(named).filename()).string();
+    for (const Scenario& s : scenarios) {
+      if (s.map != named) {
+        throw cspace::apps::UsageError("the scenarios name more than one map ('" + named + "' on line " +
+                                       std::to_string(scenarios.front().line) + ", '" + s.map + "' on line " +
+                                       std::to_string(s.line) + "): give --map FILE for the rows of one map");
+      }
+    }
+    namespace fs = std::filesystem;
+    const fs::path folder = fs::path(scen_path).parent_path(), name(named);
+    std::vector<fs::path> candidates;
+    if (name.is_absolute()) candidates.push_back(name);
+    else candidates.push_back(folder / name);
+    candidates.push_back(folder / name.filename());
     std::error_code ec;
-    if (!std::filesystem::exists(map_path, ec)) {
+    for (const fs::path& c : candidates) {
+      if (fs::is_regular_file(c, ec)) {
+        map_path = c.string();
+        break;
+      }
+    }
+    if (map_path.empty()) {
       throw cspace::apps::UsageError("the scenarios' map '" + named + "' is not beside " + scen_path + " (looked for " +
-                                     map_path + "): give --map FILE");
+                                     candidates.back().string() + "): give --map FILE");
     }
   }
   const GridMap map = GridMap::read(map_path);
@@ -176,11 +196,9 @@ int run_scen(const std::string& scen_path, std::string map_path, const std::stri
   }
   const double rate = seconds > 0 ? static_cast<double>(expansions) / seconds : 0.0;
   if (json) {
-    std::cout << nlohmann::json{{"scenarios", scenarios.size()}, {"solved", solved}, {"mismatches", mismatches},
-                                {"expansions", expansions}, {"seconds", seconds}, {"expansions_per_second", rate},
-                                {"heuristic", h.name()}, {"map", map_path}}
-                     .dump(2)
-              << "\n";
+    std::cout << cspace::apps::json_text({{"scenarios", scenarios.size()}, {"solved", solved}, {"mismatches", mismatches},
+                                          {"expansions", expansions}, {"seconds", seconds}, {"expansions_per_second", rate},
+                                          {"heuristic", h.name()}, {"map", map_path}});
   } else {
     std::cout << "scenarios: " << scenarios.size() << " (" << scen_path << " on " << map_path << ", heuristic "
               << h.name() << ")\n";
@@ -250,12 +268,11 @@ int run_plan(const MapOptions& o, const std::vector<int>& start_xy, const std::v
   if (json) {
     nlohmann::json cells = nlohmann::json::array();
     for (const Cell& c : path.cells) cells.push_back({c.x, c.y});
-    out << nlohmann::json{{"map", o.path}, {"status", to_string(path.status)}, {"reason", path.reason},
-                          {"cost", found ? nlohmann::json(path.cost) : nlohmann::json(nullptr)},
-                          {"length_cells", path.cells.size()}, {"path", cells}, {"expansions", path.expansions},
-                          {"seconds", path.seconds}, {"heuristic", h.name()}, {"search", search}, {"weight", used_weight}}
-                .dump(2)
-        << "\n";
+    out << cspace::apps::json_text({{"map", o.path}, {"status", to_string(path.status)}, {"reason", path.reason},
+                                    {"cost", found ? nlohmann::json(path.cost) : nlohmann::json(nullptr)},
+                                    {"length_cells", path.cells.size()}, {"path", cells}, {"expansions", path.expansions},
+                                    {"seconds", path.seconds}, {"heuristic", h.name()}, {"search", search},
+                                    {"weight", used_weight}});
   } else {
     out << "map: " << o.path << " (" << map.width() << " x " << map.height() << ")\n";
     out << "settings: " << settings_text(moves_of(o), search, h.name(), used_weight) << "\n";
@@ -300,7 +317,7 @@ int main(int argc, char** argv) {
       ->check(heuristic_name());
   plan->add_option("--search", search, "astar, dijkstra or wastar")->check(cspace::apps::one_of({"astar", "dijkstra", "wastar"}));
   plan->add_option("--weight", weight, "weight of weighted A* (>= 1; used by wastar only)")->check(cspace::apps::real_number(1.0));
-  plan->add_option("--svg", svg, "draw the map, expanded cells and the path");
+  plan->add_option("--svg", svg, "draw the map, expanded cells and the path")->check(cspace::apps::file_name());
   plan->add_flag("--json", json, "print JSON");
 
   auto* aud = app.add_subcommand("audit", "is a heuristic admissible and consistent? (against a reverse Dijkstra)");
@@ -311,8 +328,8 @@ int main(int argc, char** argv) {
   aud->add_flag("--json", json, "print JSON");
 
   auto* scen = app.add_subcommand("scen", "run every problem of a MovingAI .scen file and check its optimal length");
-  scen->add_option("SCEN", scen_path, "scenario file")->required();
-  scen->add_option("--map", scen_map, "the map (default: the one the scenarios name, beside the .scen file)");
+  scen->add_option("SCEN", scen_path, "scenario file")->required()->check(cspace::apps::file_name());
+  scen->add_option("--map", scen_map, "the map (default: the one the scenarios name, beside the .scen file)")->check(cspace::apps::file_name());
   scen->add_option("--heuristic", scen_heuristic, "heuristic for A* (must be admissible to match)")->check(heuristic_name());
   scen->add_flag("--json", json, "print JSON");
 

@@ -3,6 +3,7 @@
 #include <cspace/cspace.hpp>
 
 #include "../common/cli.hpp"
+#include "../common/json.hpp"
 #include "../common/format.hpp"
 #include "../common/robot.hpp"
 
@@ -10,6 +11,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <sstream>
@@ -257,17 +259,17 @@ int main(int argc, char** argv) {
   std::string scene_path, svg_path, wkt_path;
   cspace::apps::RobotOptions robot_options;
   std::optional<double> theta;
-  int thetas = 0;
+  std::optional<int> thetas;
   bool json = false;
-  app.add_option("SCENE", scene_path, "scene file (.scene, .wkt or .poly)")->required();
+  app.add_option("SCENE", scene_path, "scene file (.scene, .wkt or .poly)")->required()->check(cspace::apps::file_name());
   cspace::apps::add_robot_options(app, robot_options);
   auto* theta_option = app.add_option("--theta", theta, "robot heading in degrees")->check(cspace::apps::real_number());
-  auto* thetas_option = app.add_option("--thetas", thetas, "analyse N headings 0, 360/N, ... degrees (0: not used)")
+  auto* thetas_option = app.add_option("--thetas", thetas, "analyse N headings 0, 360/N, ... degrees (default: --theta, else the scene's)")
                             ->check(cspace::apps::whole_number(1, 3600));
   theta_option->excludes(thetas_option);
   app.add_flag("--json", json, "print JSON instead of the table");
-  app.add_option("--svg", svg_path, "draw obstacles, C-obstacles, overlaps and closed passages (one panel per heading)");
-  app.add_option("--wkt", wkt_path, "write the C-obstacles as WKT, one MULTIPOLYGON per obstacle and heading");
+  app.add_option("--svg", svg_path, "draw obstacles, C-obstacles, overlaps and closed passages (one panel per heading)")->check(cspace::apps::file_name());
+  app.add_option("--wkt", wkt_path, "write the C-obstacles as WKT, one MULTIPOLYGON per obstacle and heading")->check(cspace::apps::file_name());
 
   return cspace::apps::run(app, argc, argv, [&] {
     const Scene scene = read_scene_file(scene_path);
@@ -275,8 +277,8 @@ int main(int argc, char** argv) {
     const Robot& robot = chosen.robot;
     OverlapOptions options;
     options.thetas_degrees.clear();
-    if (thetas > 0) {
-      for (int k = 0; k < thetas; ++k) options.thetas_degrees.push_back(360.0 * k / thetas);
+    if (thetas) {
+      for (int k = 0; k < *thetas; ++k) options.thetas_degrees.push_back(360.0 * k / *thetas);
     } else if (theta) {
       options.thetas_degrees = {*theta};
     } else {
@@ -284,7 +286,10 @@ int main(int argc, char** argv) {
       for (const auto* p : {&scene.start, &scene.goal}) {
         if (!*p) continue;
         const double t = (*p)->theta_degrees.to_double();
-        if (std::find(options.thetas_degrees.begin(), options.thetas_degrees.end(), t) == options.thetas_degrees.end()) {
+        // One heading for start and goal headings that are the same turn (0 and 360).
+        const bool seen = std::any_of(options.thetas_degrees.begin(), options.thetas_degrees.end(),
+                                      [t](double u) { return std::fmod(t - u, 360.0) == 0.0; });
+        if (!seen) {
           options.thetas_degrees.push_back(t);
         }
       }
@@ -295,7 +300,7 @@ int main(int argc, char** argv) {
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
     // Everything is produced before anything is written.
-    const std::string report = json ? to_json(scene, scene_path, robot, analysis, seconds).dump(2) + "\n"
+    const std::string report = json ? cspace::apps::json_text(to_json(scene, scene_path, robot, analysis, seconds))
                                     : table(scene, scene_path, robot, chosen.source, analysis, seconds);
     const std::string svg = svg_path.empty() ? std::string() : picture(scene, scene_path, chosen, analysis);
     const std::string cobstacles = wkt_path.empty() ? std::string() : wkt(scene, analysis);

@@ -3,6 +3,7 @@
 #include <cspace/cspace.hpp>
 
 #include "../common/cli.hpp"
+#include "../common/json.hpp"
 #include "../common/format.hpp"
 #include "../common/robot.hpp"
 
@@ -108,7 +109,7 @@ int main(int argc, char** argv) {
   std::optional<double> theta;
   unsigned threads = 0;
   bool json = false, show_graph = false;
-  app.add_option("SCENE", scene_path, "scene file (.scene, .wkt or .poly)")->required();
+  app.add_option("SCENE", scene_path, "scene file (.scene, .wkt or .poly)")->required()->check(cspace::apps::file_name());
   app.add_option("--start", start_xy, "start point (default: the scene's start)")
       ->expected(2)->type_name("X Y")->check(cspace::apps::decimal_number());
   app.add_option("--goal", goal_xy, "goal point (default: the scene's goal)")
@@ -122,12 +123,13 @@ int main(int argc, char** argv) {
       ->check(cspace::apps::one_of({"dijkstra", "astar"}));
   app.add_option("--threads", threads, "threads that build the graph: 0 = one per core, 1 = no extra threads")
       ->check(cspace::apps::whole_number(0, 256));
-  app.add_option("--svg", svg_path, "draw obstacles, the path (and the robot along it) to this SVG file");
+  app.add_option("--svg", svg_path, "draw obstacles, the path (and the robot along it) to this SVG file")->check(cspace::apps::file_name());
   app.add_flag("--show-graph", show_graph, "draw the graph's edges in the SVG");
   app.add_flag("--json", json, "print JSON instead of text");
 
   return cspace::apps::run(app, argc, argv, [&] {
-    Scene scene = read_scene_file(scene_path);
+    // The file's start or goal is checked only when it is the one used.
+    Scene scene = read_scene_file(scene_path, std::nullopt, ReadOptions{start_xy.empty(), goal_xy.empty()});
     // Robot placements at start and goal are judged in C-space by the graph, not here.
     if (!start_xy.empty()) scene.start = Placement{cspace::apps::point_option(start_xy), scene.start ? scene.start->theta_degrees : Decimal()};
     if (!goal_xy.empty()) scene.goal = Placement{cspace::apps::point_option(goal_xy), scene.goal ? scene.goal->theta_degrees : Decimal()};
@@ -170,7 +172,7 @@ int main(int argc, char** argv) {
       j["settled"] = {{"dijkstra", dijkstra.settled}, {"astar", astar.settled}};
       j["query"] = {{"edges_added", path.query_edges}, {"connect_seconds", path.connect_seconds},
                     {"search_seconds", path.search_seconds}};
-      out << j.dump(2) << '\n';
+      out << cspace::apps::json_text(j);
     } else {
       out << "scene: " << scene_path << "\n";
       out << "robot: "

@@ -277,7 +277,7 @@ cspace_app_test(errors.theta_not_a_number --exit 2 --empty-stdout --stderr "visg
 cspace_app_test(errors.unknown_subcommand --exit 2 --empty-stdout
   --stderr "cspace-grid: error: unknown subcommand 'foo': the subcommands are plan, audit and scen"
   -- ${GRID} foo)
-cspace_app_test(errors.no_subcommand --exit 2 --empty-stdout --stderr "a subcommand is required: plan, audit or scen"
+cspace_app_test(errors.no_subcommand --exit 2 --empty-stdout --stderr "a subcommand is required, before its options: plan, audit or scen"
   -- ${GRID})
 cspace_app_test(errors.unknown_option --exit 2 --empty-stdout --stderr "cspace-bug: error: unknown option or extra argument: --frob"
   -- ${BUG} ${DATA}/env1.scene --frob)
@@ -344,3 +344,40 @@ cspace_app_test(exact.audit_values --exit 0 --stdout "(21, 10) h=15.242640687119
 # Every `$ app …` example in docs/*.md prints what the doc shows (times masked).
 add_test(NAME docs.examples
   COMMAND ${CSPACE_SYSTEM_PYTHON} ${PROJECT_SOURCE_DIR}/scripts/docs-examples --check $<TARGET_FILE_DIR:visgraph>)
+
+# Review findings (issue 12): each a case that failed before its fix.
+# A file name that is not UTF-8 (byte 0xFF) in --json: replaced by U+FFFD, not a crash.
+add_test(NAME app.review.json_non_utf8_name
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check-odd-name.sh $<TARGET_FILE_DIR:visgraph> ${DATA} ${WORK}/json_name)
+add_test(NAME app.review.stdout_full
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check-app.sh --exit 1 --stderr "visgraph: error: cannot write standard output"
+          -- sh -c "$<TARGET_FILE:visgraph> ${DATA}/env1.scene > /dev/full")
+# 3 / 0.9 = 10/3, nearest double 3.3333333333333335 (3 / the double 0.9 gives 3.333333333333333).
+cspace_app_test(review.heuristic_decimal_divisor --exit 0 --stdout "(0, 0) h=3.3333333333333335 h*=3"
+  -- ${GRID} audit ${TDATA}/row4.txt --goal 3 0 --heuristic manhattan/0.9 --cost uniform --connectivity 4)
+cspace_app_test(review.wkt_shortest --exit 0 --exists c.wkt
+  -- ${OVERLAP} ${DATA}/env1.scene --robot ${DATA}/robots/box.scene --theta 30 --wkt c.wkt)
+cspace_app_test(review.start_option_replaces_blocked_file_start --exit 0 --stdout "length:"
+  -- ${VISGRAPH} ${TDATA}/blocked-start.scene --start 1 1)
+cspace_app_test(review.bug_start_option_replaces_blocked_file_start --exit 0 --stdout "reached the goal"
+  -- ${BUG} ${TDATA}/blocked-start.scene --start 1 1)
+cspace_app_test(review.blocked_file_start_without_option --exit 1 --stderr "blocked-start.scene:6:7: error: start (3.5, 5) is inside obstacle 'A'"
+  -- ${VISGRAPH} ${TDATA}/blocked-start.scene)
+cspace_app_test(review.options_before_subcommand --exit 2 --stderr "a subcommand is required, before its options: plan, audit or scen"
+  -- ${GRID} --start 0 0)
+cspace_app_test(review.option_twice --exit 2 --stderr "--theta: given more than once" -- ${VISGRAPH} ${DATA}/env1.scene --theta 3 --theta 4)
+cspace_app_test(review.option_without_value --exit 2 --stderr "--svg: needs a value" -- ${VISGRAPH} ${DATA}/env1.scene --svg)
+cspace_app_test(review.empty_file_name --exit 2 --empty-stdout --stderr "cspace-convert: error: --output: needs a value" -- ${CONVERT} ${DATA}/env1.scene -o "")
+cspace_app_test(review.empty_svg_name --exit 2 --empty-stdout --stderr "--svg: needs a value" -- ${CONVERT} ${DATA}/env1.scene --svg=)
+cspace_app_test(review.empty_input_name --exit 2 --empty-stdout --stderr "IN: an empty file name" -- sh -c "${CONVERT} ''")
+cspace_app_test(review.compare_neither --exit 0 --stdout "shorter: neither reached the goal" -- ${BUG} compare ${TDATA}/ring.scene)
+cspace_app_test(review.scen_two_maps --exit 2 --stderr "the scenarios name more than one map" -- ${GRID} scen ${MAI}/two-maps.scen)
+cspace_app_test(review.help_no_empty_defaults --exit 0 --stdout "--start X Y" -- ${VISGRAPH} --help)
+cspace_app_test(review.minus_zero --exit 0 --stdout "headings (degrees): 0" -- ${OVERLAP} ${DATA}/env1.scene --theta -0)
+cspace_app_test(review.whole_number_space --exit 2 --stderr "' 4' is not a whole number" -- ${OVERLAP} ${DATA}/env1.scene --thetas " 4")
+# What the checks above cannot see in stdout: the WKT's numbers, and help without "=[]".
+add_test(NAME app.review.wkt_digits
+  COMMAND sh -c "grep -q '2.441987298107769 ' ${WORK}/review.wkt_shortest/c.wkt && ! grep -q '2.4419872981077688' ${WORK}/review.wkt_shortest/c.wkt")
+set_tests_properties(app.review.wkt_digits PROPERTIES DEPENDS app.review.wkt_shortest)
+add_test(NAME app.review.help_defaults_clean
+  COMMAND sh -c "! $<TARGET_FILE:visgraph> --help | grep -F '=[]' && ! $<TARGET_FILE:cspace-overlap> --help | grep -F 'thetas INT:in [1 - 3600]=0'")

@@ -31,8 +31,13 @@ for file in "$bad"/*; do
     *.scene | *.wkt | *.poly)
       run "$expected" "$bin/cspace-convert" "$file" -o out.scene --svg out.svg
       run "$expected" "$bin/cspace-overlap" "$file" --svg out.svg --wkt out.wkt
-      run "$expected" "$bin/visgraph" "$file" --start 0 0 --goal 1 1 --svg out.svg
-      run "$expected" "$bin/cspace-bug" "$file" --start 0 0 --goal 1 1 --svg out.svg
+      # A start or goal the file gives is used (and checked); --start/--goal only fill in
+      # missing ones, since they would replace the file's.
+      ends=()
+      grep -Eq '^[[:space:]]*start[[:space:]]' "$file" || ends+=(--start 0 0)
+      grep -Eq '^[[:space:]]*goal[[:space:]]' "$file" || ends+=(--goal 1 1)
+      run "$expected" "$bin/visgraph" "$file" "${ends[@]}" --svg out.svg
+      run "$expected" "$bin/cspace-bug" "$file" "${ends[@]}" --svg out.svg
       run "$expected" "$bin/cspace-grid" plan "$file" --cell 1 --start 0 0 --goal 1 1 --svg out.svg
       ;;
     *.map)

@@ -127,6 +127,33 @@ TEST(Svg, LabelPointsLieInsideNonConvexAndHoledPolygons) {
   EXPECT_THROW(label_point({}, {}), InvalidArgument);
 }
 
+TEST(Svg, NamesInCrowdedObstaclesStayOnTheirObstacleAndFit) {
+  // 10 x 10 unit squares 1.2 apart with long names: names that would overlap may move, but only
+  // within their own square, and shrink (then shorten) to fit its width.
+  SvgCanvas canvas(Box2{{-1, -1}, {13, 13}}, 800.0);
+  std::vector<std::array<double, 4>> squares_px;  // x0, y0, x1, y1 in pixels
+  const double scale = 800.0 / 14.0;
+  for (int i = 0; i < 10; ++i) {
+    for (int j = 0; j < 10; ++j) {
+      const double x = 1.2 * i, y = 1.2 * j;
+      canvas.label_inside({{x, y}, {x + 1, y}, {x + 1, y + 1}, {x, y + 1}}, {},
+                          "obstacle_" + std::to_string(i) + "_" + std::to_string(j) + (i == 3 ? "_with_a_much_longer_name" : ""));
+      squares_px.push_back({30 + (x + 1) * scale, 30 + (13 - y - 1) * scale, 30 + (x + 2) * scale, 30 + (13 - y) * scale});
+    }
+  }
+  const std::vector<PlacedText> labels = labels_of(canvas.str());
+  ASSERT_EQ(labels.size(), 100u);
+  for (std::size_t k = 0; k < labels.size(); ++k) {
+    const auto& q = squares_px[k];
+    const double cx = labels[k].x, cy = labels[k].y - labels[k].size / 3;  // the label's centre
+    EXPECT_TRUE(cx > q[0] && cx < q[2] && cy > q[1] && cy < q[3]) << labels[k].text << " at " << cx << ", " << cy;
+    // It fits its square: 0.6 em a letter at its size.
+    EXPECT_LE(0.6 * labels[k].size * static_cast<double>(labels[k].text.size() - (labels[k].text.find("\u2026") != std::string::npos ? 2 : 0)),
+              (q[2] - q[0]) * 1.01) << labels[k].text;  // sizes are printed to 0.01 px
+  }
+  EXPECT_NE(labels[30].text.find("\u2026"), std::string::npos) << labels[30].text;  // shortened
+}
+
 TEST(Svg, TitleAndLegendAreDrawnAndLegendEntriesAreNotRepeated) {
   SvgCanvas canvas(Box2{{0, 0}, {1, 1}}, 200.0);
   const Point2 before = canvas.size_px();

@@ -22,17 +22,27 @@ enum class SceneFormat {
   poly,   ///< any-angle benchmark polygon maps: enclosures and obstacles
 };
 
-/// The format named by a file's extension (`.scene`, `.wkt`, `.poly`), or nothing.
+/// The format named by a file's extension (`.scene`, `.wkt`, `.poly`, in any case), or nothing.
 CSPACE_EXPORT std::optional<SceneFormat> format_from_path(std::string_view path);
 /// The format called `name` ("scene", "wkt", "poly"), or nothing.
 CSPACE_EXPORT std::optional<SceneFormat> format_from_name(std::string_view name);
 /// "scene", "wkt" or "poly".
 CSPACE_EXPORT std::string_view format_name(SceneFormat format);
 
+/// What a reader checks beyond the format. By default a file's start and goal must lie in the
+/// workspace and outside every obstacle (a ParseError at their line otherwise); an app that
+/// replaces the file's start (or goal) with its own reads with that check off and checks the
+/// one it uses.
+struct ReadOptions {
+  bool check_start = true;  ///< check the file's `start` against the bounds and obstacles
+  bool check_goal = true;   ///< check the file's `goal` against the bounds and obstacles
+};
+
 /// Parses `.scene` text. `path` only labels errors. Throws ParseError on any problem: unknown
 /// statement, wrong argument count, bad number, invalid polygon, duplicate name or statement,
 /// bounds with min ≥ max, start or goal outside the free region, a file with no statement.
-CSPACE_EXPORT Scene parse_scene(std::string_view text, const std::string& path = "<string>");
+CSPACE_EXPORT Scene parse_scene(std::string_view text, const std::string& path = "<string>",
+                                const ReadOptions& options = {});
 /// Parses WKT text: a sequence of POLYGON and MULTIPOLYGON geometries (Boost.Geometry's
 /// reader), each polygon an obstacle named `P1`, `P2`, … in order. Throws ParseError.
 CSPACE_EXPORT Scene parse_wkt(std::string_view text, const std::string& path = "<string>");
@@ -41,12 +51,13 @@ CSPACE_EXPORT Scene parse_wkt(std::string_view text, const std::string& path = "
 CSPACE_EXPORT Scene parse_poly(std::string_view text, const std::string& path = "<string>");
 /// Parses text in the given format.
 CSPACE_EXPORT Scene parse(std::string_view text, SceneFormat format,
-                          const std::string& path = "<string>");
+                          const std::string& path = "<string>", const ReadOptions& options = {});
 
 /// Reads a file; the format comes from `format` or else from the extension (ParseError at
 /// 1:1 when neither names one, when the file cannot be opened, or when it is empty).
 CSPACE_EXPORT Scene read_scene_file(const std::string& path,
-                                    std::optional<SceneFormat> format = std::nullopt);
+                                    std::optional<SceneFormat> format = std::nullopt,
+                                    const ReadOptions& options = {});
 
 /// Writes `.scene` text; parse_scene() of it gives back an equal Scene.
 CSPACE_EXPORT std::string format_scene(const Scene& scene);

@@ -66,6 +66,11 @@ class CSPACE_EXPORT SvgCanvas {
   /// Text at a world point: offset a little up and right of it, or centred on it; moved when
   /// it would overlap a label placed before it.
   void label(const Point2& at, std::string_view text, double size_px = 12.0, bool centred = false);
+  /// A polygon's name written inside it: centred at label_point(), in a font small enough (down
+  /// to 7 px, then shortened with "…") to fit the widest horizontal run there, and moved only
+  /// to spots that stay inside the polygon when it would overlap an earlier label.
+  void label_inside(const std::vector<Point2>& outer, const std::vector<std::vector<Point2>>& holes,
+                    std::string_view text, double size_px = 12.0);
   /// The title line above the picture (also the document's `<title>`).
   void title(std::string_view text);
   /// A legend entry: `text` beside a swatch drawn in `style`. An entry with the same text as
@@ -89,6 +94,7 @@ class CSPACE_EXPORT SvgCanvas {
     std::string text;
     double size_px;
     bool centred;
+    std::vector<std::vector<Point2>> inside_px;  ///< rings (pixels) the label must stay in; empty: anywhere
   };
   struct LegendEntry {
     SvgSwatch swatch;

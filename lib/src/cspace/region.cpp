@@ -9,6 +9,7 @@
 #include <CGAL/Polygon_set_2.h>
 #include <CGAL/box_intersection_d.h>
 
+#include <charconv>
 #include <cstdio>
 #include <iterator>
 #include <limits>
@@ -310,13 +311,18 @@ Relation relate(const Region& a, const Region& b) {
 std::string to_wkt(const Region& region) {
   if (region.empty()) return "POLYGON EMPTY";
   std::string out = "MULTIPOLYGON (";
+  // Each coordinate as the shortest text that reads back as its double (the nearest double of
+  // the exact vertex), as the apps print numbers.
   char buf[64];
+  auto number = [&](double v) {
+    if (v == 0) return std::string("0");
+    return std::string(buf, std::to_chars(buf, buf + sizeof buf, v).ptr);
+  };
   auto ring = [&](const std::vector<Point2>& points) {
     out += "(";
     for (std::size_t i = 0; i <= points.size(); ++i) {
       const Point2& p = points[i % points.size()];
-      std::snprintf(buf, sizeof buf, "%.17g %.17g", p.x(), p.y());
-      out += (i ? ", " : "") + std::string(buf);
+      out += (i ? ", " : "") + number(p.x()) + " " + number(p.y());
     }
     out += ")";
   };

@@ -50,15 +50,19 @@ class Parser {
       const std::size_t start = pos_;
       while (pos_ < text_.size() && (std::isdigit(static_cast<unsigned char>(text_[pos_])) || text_[pos_] == '.')) ++pos_;
       double k = 0;
+      mpq_class exact;
       try {
-        k = Decimal::parse(text_.substr(start, pos_ - start)).to_double();
+        const Decimal d = Decimal::parse(text_.substr(start, pos_ - start));
+        k = d.to_double();
+        exact = detail::to_mpq(d);
       } catch (const InvalidArgument&) {
         fail("'/' needs a positive number");
       }
-      if (!(k > 0)) fail("'/' needs a positive number");
+      if (!(k > 0) || sgn(exact) <= 0) fail("'/' needs a positive number");
       auto scaled = std::make_shared<Heuristic::Node>();
       scaled->kind = Heuristic::Node::Kind::scaled;
       scaled->divisor = k;
+      scaled->exact_divisor = exact;
       scaled->a = node;
       node = scaled;
     }
@@ -140,7 +144,7 @@ void Heuristic::Node::exact_terms(int dx, int dy, const mpq_class& weight, std::
     case Kind::euclidean:
       out.push_back({weight, mpq_class(static_cast<long>(dx) * dx + static_cast<long>(dy) * dy)});
       return;
-    case Kind::scaled: a->exact_terms(dx, dy, weight / mpq_class(divisor), out); return;
+    case Kind::scaled: a->exact_terms(dx, dy, weight / exact_divisor, out); return;
     case Kind::max: (a->evaluate(dx, dy) >= b->evaluate(dx, dy) ? a : b)->exact_terms(dx, dy, weight, out); return;
   }
 }

@@ -3,6 +3,9 @@
 #include <cspace/error.hpp>
 #include <cspace/scene_io.hpp>
 
+#include <cctype>
+#include <string>
+
 namespace cspace {
 
 std::optional<SceneFormat> format_from_name(std::string_view name) {
@@ -18,7 +21,10 @@ std::optional<SceneFormat> format_from_path(std::string_view path) {
   if (dot == std::string_view::npos || (slash != std::string_view::npos && dot < slash)) {
     return std::nullopt;
   }
-  return format_from_name(path.substr(dot + 1));
+  // Extensions in any case: x.WKT is WKT.
+  std::string extension(path.substr(dot + 1));
+  for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return format_from_name(extension);
 }
 
 std::string_view format_name(SceneFormat format) {
@@ -30,13 +36,13 @@ std::string_view format_name(SceneFormat format) {
   return "scene";
 }
 
-Scene parse(std::string_view text, SceneFormat format, const std::string& path) {
+Scene parse(std::string_view text, SceneFormat format, const std::string& path, const ReadOptions& options) {
   switch (format) {
     case SceneFormat::wkt: return parse_wkt(text, path);
     case SceneFormat::poly: return parse_poly(text, path);
     case SceneFormat::scene: break;
   }
-  return parse_scene(text, path);
+  return parse_scene(text, path, options);
 }
 
 std::string format(const Scene& scene, SceneFormat format) {
@@ -48,13 +54,13 @@ std::string format(const Scene& scene, SceneFormat format) {
   return format_scene(scene);
 }
 
-Scene read_scene_file(const std::string& path, std::optional<SceneFormat> format) {
+Scene read_scene_file(const std::string& path, std::optional<SceneFormat> format, const ReadOptions& options) {
   const std::string text = read_text_file(path);
   if (!format) format = format_from_path(path);
   if (!format) {
     throw ParseError(path, 1, 1, "unknown file kind: expected a .scene, .wkt or .poly file");
   }
-  return parse(text, *format, path);
+  return parse(text, *format, path, options);
 }
 
 }  // namespace cspace

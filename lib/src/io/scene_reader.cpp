@@ -21,7 +21,7 @@ constexpr const char* kStatements =
 
 class SceneParser {
  public:
-  explicit SceneParser(const std::string& path) : path_(path) {}
+  SceneParser(const std::string& path, const ReadOptions& options) : path_(path), options_(options) {}
 
   void statement(const TokenLine& line) {
     line_ = &line;
@@ -41,10 +41,10 @@ class SceneParser {
     if (statements_ == 0) throw ParseError(path_, last_line, 1, "file has no statements");
     check_holes();
     // Placements are checked once every obstacle is known, wherever the statements stand.
-    if (scene_.start) {
+    if (scene_.start && options_.check_start) {
       detail::check_placement_at(path_, start_.line, start_.token, scene_, *scene_.start, "start");
     }
-    if (scene_.goal) {
+    if (scene_.goal && options_.check_goal) {
       detail::check_placement_at(path_, goal_.line, goal_.token, scene_, *scene_.goal, "goal");
     }
     return std::move(scene_);
@@ -240,6 +240,7 @@ class SceneParser {
   }
 
   const std::string& path_;
+  const ReadOptions options_;
   const TokenLine* line_ = nullptr;
   Scene scene_;
   std::size_t statements_ = 0;
@@ -259,9 +260,9 @@ class SceneParser {
 
 }  // namespace
 
-Scene parse_scene(std::string_view text, const std::string& path) {
+Scene parse_scene(std::string_view text, const std::string& path, const ReadOptions& options) {
   detail::reject_blank(text, path);
-  SceneParser parser(path);
+  SceneParser parser(path, options);
   detail::LineLexer lexer(text);
   TokenLine line;
   while (lexer.next(line)) parser.statement(line);

@@ -22,7 +22,7 @@ SvgCanvas draw_scene(const Scene& scene, const SvgPalette& palette, const std::o
     for (const Polygon& h : o.shape.holes) holes.push_back(to_points(h));
     const std::vector<Point2> outer = to_points(o.shape.outer);
     canvas.polygon(SvgLayer::obstacles, outer, holes, palette.obstacle, o.name);
-    canvas.label(label_point(outer, holes), o.name, 12.0, true);
+    canvas.label_inside(outer, holes, o.name);
   }
   if (!scene.obstacles.empty()) canvas.legend(SvgSwatch::area, palette.obstacle, "obstacle");
   const bool robot = scene.robot && !scene.robot->is_point();

@@ -108,12 +108,46 @@ std::vector<std::vector<std::size_t>> legend_rows(const std::vector<Entry>& entr
   return rows;
 }
 
+// A label spot inside a polygon: the middle of the best horizontal run, and the run's width.
+struct Spot {
+  Point2 at;
+  double width;
+};
+Spot label_spot(const std::vector<Point2>& outer, const std::vector<std::vector<Point2>>& holes);
+
+// Even-odd point-in-rings test (pixels).
+bool inside_rings(const std::vector<std::vector<Point2>>& rings, const Point2& p) {
+  bool in = false;
+  for (const auto& ring : rings) {
+    for (std::size_t i = 0, j = ring.size() - 1; i < ring.size(); j = i++) {
+      const Point2 &a = ring[i], &b = ring[j];
+      if ((a.y() > p.y()) != (b.y() > p.y()) && p.x() < (b.x() - a.x()) * (p.y() - a.y()) / (b.y() - a.y()) + a.x()) in = !in;
+    }
+  }
+  return in;
+}
+
+
+// `text` cut to fit `width_px` at `size_px` (with "…"), or whole when it fits.
+std::string fitted(std::string_view text, double size_px, double width_px) {
+  if (text_px(text, size_px) <= width_px) return std::string(text);
+  std::string out;
+  for (std::size_t i = 0; i < text.size();) {
+    const detail::CodePoint c = detail::decode_utf8(text, i);
+    const std::size_t n = c.length > 0 ? c.length : 1;
+    if (text_px(out + std::string(text.substr(i, n)) + "\u2026", size_px) > width_px && !out.empty()) break;
+    out.append(text.substr(i, n));
+    i += n;
+  }
+  return out + "\u2026";
+}
+
 // A title line, shrunk to fit `width` when long.
 std::string title_text(const std::string& text, double x, double y, double width, double size, bool centred) {
   const double fit = (width - 20) / std::max(1.0, text_px(text, 1.0));
   const double s = std::max(7.0, std::min(size, fit));
   return "<text x=\"" + num(x) + "\" y=\"" + num(y) + "\" font-size=\"" + num(s) + "\" font-weight=\"bold\"" +
-         (centred ? " text-anchor=\"middle\"" : "") + ">" + escape(text) + "</text>";
+         (centred ? " text-anchor=\"middle\"" : "") + ">" + escape(fitted(text, s, width - 20)) + "</text>";
 }
 
 std::string swatch(SvgSwatch kind, const SvgStyle& style, double x, double y) {
@@ -158,9 +192,13 @@ std::string SvgCanvas::placed_labels(const std::vector<Label>& labels) {
     for (int ring = 0; ring <= 6 && !free; ++ring) {
       for (int k = 0; k < (ring == 0 ? 1 : 8) && !free; ++k) {
         static constexpr double kDir[8][2] = {{0, -1}, {0, 1}, {1, 0}, {-1, 0}, {1, -1}, {-1, -1}, {1, 1}, {-1, 1}};
-        const double dx = ring == 0 ? 0 : kDir[k][0] * ring * (w / 2 + 2);
-        const double dy = ring == 0 ? 0 : kDir[k][1] * ring * (h + 1);
+        // Labels inside a polygon move in smaller steps (they must stay on it).
+        const double step = l.inside_px.empty() ? 1.0 : 0.5;
+        const double dx = ring == 0 ? 0 : kDir[k][0] * ring * step * (w / 2 + 2);
+        const double dy = ring == 0 ? 0 : kDir[k][1] * ring * step * (h + 1);
         const Box b = box_at(dx, dy);
+        // A polygon's name keeps its centre on the polygon.
+        if (!l.inside_px.empty() && !inside_rings(l.inside_px, {l.at_px.x() + dx, l.at_px.y() + dy})) continue;
         bool clear = true;
         for (const Box& p : placed) clear = clear && !b.meets(p);
         if (clear) {
@@ -253,16 +291,38 @@ void SvgCanvas::marker(SvgLayer layer, const Point2& at, double radius_px, const
 }
 
 void SvgCanvas::label(const Point2& at, std::string_view text, double size_px, bool centred) {
-  labels_.push_back({to_px(at), std::string(text), size_px, centred});
+  labels_.push_back({to_px(at), std::string(text), size_px, centred, {}});
+}
+
+
+void SvgCanvas::label_inside(const std::vector<Point2>& outer, const std::vector<std::vector<Point2>>& holes,
+                             std::string_view text, double size_px) {
+  if (outer.empty()) return;
+  const Spot spot = label_spot(outer, holes);
+  const double run_px = spot.width * scale_;
+  const double natural = text_px(text, 1.0);
+  const double size = std::max(7.0, std::min(size_px, run_px / std::max(natural, 1e-9)));
+  Label l{to_px(spot.at), fitted(text, size, std::max(run_px, size)), size, true, {}};
+  std::vector<Point2> ring;
+  for (const Point2& p : outer) ring.push_back(to_px(p));
+  l.inside_px.push_back(ring);
+  for (const auto& h : holes) {
+    ring.clear();
+    for (const Point2& p : h) ring.push_back(to_px(p));
+    l.inside_px.push_back(ring);
+  }
+  labels_.push_back(std::move(l));
 }
 
 void SvgCanvas::title(std::string_view text) { title_ = std::string(text); }
 
 void SvgCanvas::legend(SvgSwatch swatch, const SvgStyle& style, std::string_view text) {
+  // An entry longer than the picture is wide is shortened with "…".
+  const std::string shown = fitted(text, 11.0, std::max(60.0, width_px_ - kSwatchPx - 30));
   for (const LegendEntry& e : legend_) {
-    if (e.text == text) return;
+    if (e.text == shown) return;
   }
-  legend_.push_back({swatch, style, std::string(text)});
+  legend_.push_back({swatch, style, shown});
 }
 
 void SvgCanvas::robot(const Polygon& body, const Pose2& pose, const SvgStyle& style) {
@@ -371,8 +431,9 @@ std::string svg_panels(const std::vector<SvgCanvas>& panels, std::size_t columns
   return out;
 }
 
-Point2 label_point(const std::vector<Point2>& outer, const std::vector<std::vector<Point2>>& holes) {
-  if (outer.empty()) throw InvalidArgument("label_point needs a polygon");
+namespace {
+
+Spot label_spot(const std::vector<Point2>& outer, const std::vector<std::vector<Point2>>& holes) {
   // Scan lines between vertex heights (never through a vertex), crossings by the even-odd rule.
   std::vector<double> heights;
   auto add_heights = [&](const std::vector<Point2>& ring) {
@@ -394,7 +455,7 @@ Point2 label_point(const std::vector<Point2>& outer, const std::vector<std::vect
     for (double f : {0.5, 0.25, 0.75}) lines.push_back({heights[i] + band * f, band * std::min(f, 1 - f)});
   }
   Point2 best = outer.front();
-  double best_width = -1;
+  double best_width = -1, best_run = 0;
   std::vector<double> xs;
   for (const Line& line : lines) {
     const double y = line.y;
@@ -414,11 +475,19 @@ Point2 label_point(const std::vector<Point2>& outer, const std::vector<std::vect
       const double score = std::min(xs[i + 1] - xs[i], 4 * line.clearance);
       if (score > best_width) {
         best_width = score;
+        best_run = xs[i + 1] - xs[i];
         best = {(xs[i] + xs[i + 1]) / 2, y};
       }
     }
   }
-  return best;
+  return {best, best_run};
+}
+
+}  // namespace
+
+Point2 label_point(const std::vector<Point2>& outer, const std::vector<std::vector<Point2>>& holes) {
+  if (outer.empty()) throw InvalidArgument("label_point needs a polygon");
+  return label_spot(outer, holes).at;
 }
 
 }  // namespace cspace
