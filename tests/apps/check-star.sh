@@ -62,17 +62,23 @@ area=$(awk '
     clip(2, -1, 1); clip(1, 1005, 0); clip(2, 1, 0); clip(1, 995, 1)
     s = 0
     for (i = 1; i <= cn; i++) { j = i % cn + 1; s += (cx[i] - 1000) * cy[j] - (cx[j] - 1000) * cy[i] }
-    printf "%.6g\n", (s < 0 ? -s : s) / 2
+    printf "%.12g\n", (s < 0 ? -s : s) / 2
   }' star.scene)
 overlap=$("$bin/cspace-overlap" star-rects.scene) || fail "cspace-overlap star-rects.scene"
-echo "$overlap" | grep -Eq "^star +B +overlapping \(area $area\) +overlapping \(area $area\)$" ||
-  fail "cspace-overlap: expected star-B overlapping with area $area; got: $(echo "$overlap" | grep '^star')"
+# The app prints the exact area's nearest double; awk's clipping in doubles agrees to 1e-9.
+row=$(echo "$overlap" | grep -E '^star +B ')
+echo "$row" | awk -v want="$area" '{
+    n = 0
+    for (i = 1; i <= NF; i++) if ($i == "(area") { v = $(i + 1); sub(/\)$/, "", v); got[++n] = v }
+    if (n != 2 || $3 != "overlapping") exit 1
+    for (k = 1; k <= 2; k++) if ((got[k] - want) ^ 2 > (1e-9 * want) ^ 2) exit 1
+  }' || fail "cspace-overlap: expected star-B overlapping twice with area $area; got: $row"
 echo "$overlap" | grep -Eq "^star +C +disjoint +disjoint$" || fail "cspace-overlap: expected star-C disjoint"
 
 # cspace-bug: length = |S - H| + boundary from H to L + |L - G|.
 bug=$("$bin/cspace-bug" star.scene --start -1050 -1050 --goal 1050 1050) || fail "cspace-bug star.scene"
 echo "$bug" | grep -q "reached the goal" || fail "cspace-bug: goal not reached"
-echo "$bug" | grep -q "1 hits, 1 leaves" || fail "cspace-bug: expected one hit and one leave"
+echo "$bug" | grep -q "1 hit, 1 leave" || fail "cspace-bug: expected one hit and one leave"
 length=$(echo "$bug" | sed -n 's/^ *length \([^,]*\),.*/\1/p')
 points=$(echo "$bug" | sed -n 's/^ *H1 (\([^,]*\), \([^)]*\))  L1 (\([^,]*\), \([^)]*\)).*/\1 \2 \3 \4/p')
 awk -v length_="$length" -v points="$points" '
