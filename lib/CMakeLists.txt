@@ -5,6 +5,8 @@ find_package(Boost 1.74 REQUIRED)
 find_package(PkgConfig REQUIRED)
 find_package(Threads REQUIRED)
 pkg_check_modules(GMPXX REQUIRED IMPORTED_TARGET gmpxx mpfr)
+# FCL 0.7's exported target needs Eigen's config (found above with NO_MODULE) first.
+find_package(fcl 0.7 REQUIRED)
 
 # The sources compile once into an object library: the shared library is made of it, and the
 # tests of private modules (tests/internal/) link the same objects directly.
@@ -13,6 +15,7 @@ add_library(cspace_objects OBJECT
   src/boundary/node.cpp
   src/bug/bug.cpp
   src/bug/world.cpp
+  src/collision/world.cpp
   src/core/error.cpp
   src/core/exact.cpp
   src/core/scene.cpp
@@ -52,7 +55,7 @@ target_include_directories(cspace_objects
     $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>
     ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(cspace_objects
-  PUBLIC Eigen3::Eigen CGAL::CGAL Boost::headers PkgConfig::GMPXX Threads::Threads)
+  PUBLIC Eigen3::Eigen CGAL::CGAL Boost::headers PkgConfig::GMPXX Threads::Threads fcl)
 # The objects define the exported symbols (CSPACE_EXPORT means "export", not "import").
 target_compile_definitions(cspace_objects PRIVATE cspace_EXPORTS
   CSPACE_VERSION_STRING="${PROJECT_VERSION}")
@@ -80,7 +83,7 @@ target_include_directories(cspace
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(cspace
   PUBLIC Eigen3::Eigen
-  PRIVATE CGAL::CGAL Boost::headers PkgConfig::GMPXX Threads::Threads)
+  PRIVATE CGAL::CGAL Boost::headers PkgConfig::GMPXX Threads::Threads fcl)
 
 install(TARGETS cspace EXPORT cspaceTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}

@@ -9,6 +9,7 @@ pkg_check_modules(CSPACE_TEST_MPFR REQUIRED IMPORTED_TARGET mpfr gmpxx)
 
 add_executable(cspace_tests
   bug/test_bug.cpp
+  collision/test_collision.cpp
   core/test_exact.cpp
   core/test_polygon.cpp
   core/test_scene.cpp
@@ -41,6 +42,7 @@ gtest_discover_tests(cspace_tests DISCOVERY_TIMEOUT 60)
 add_executable(cspace_internal_tests
   internal/test_boundary.cpp
   internal/test_bug_walker.cpp
+  internal/test_collision_oracle.cpp
   internal/test_node.cpp
   internal/test_rounding.cpp
   internal/test_visibility_oracle.cpp

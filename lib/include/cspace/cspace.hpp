@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cspace/bug.hpp>
+#include <cspace/collision.hpp>
 #include <cspace/error.hpp>
 #include <cspace/exact.hpp>
 #include <cspace/grid.hpp>

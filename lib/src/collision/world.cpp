@@ -1,0 +1,396 @@
+// SPDX-License-Identifier: MIT
+// CollisionWorld and CollisionRobot: scenes and robots as FCL geometry. The exact polygons are
+// split into convex pieces with CGAL, in exact arithmetic, then handed to FCL in doubles.
+#include <cspace/collision.hpp>
+#include <cspace/error.hpp>
+#include <cspace/region.hpp>
+
+#include "detail/cgal.hpp"
+#include "detail/region_impl.hpp"
+
+#include <CGAL/Constrained_Delaunay_triangulation_2.h>
+#include <CGAL/Partition_traits_2.h>
+#include <CGAL/Triangulation_face_base_with_info_2.h>
+#include <CGAL/partition_2.h>
+
+#include <fcl/broadphase/broadphase_dynamic_AABB_tree.h>
+#include <fcl/broadphase/default_broadphase_callbacks.h>
+#include <fcl/geometry/shape/box.h>
+#include <fcl/geometry/shape/convex.h>
+#include <fcl/narrowphase/collision.h>
+#include <fcl/narrowphase/distance.h>
+
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <list>
+
+namespace cspace {
+namespace {
+
+using detail::CPoint;
+using detail::CPolygon;
+using detail::CPolygonWithHoles;
+using detail::Kernel;
+
+using Geometry = fcl::CollisionGeometry<double>;
+using Object = fcl::CollisionObject<double>;
+
+// What an FCL object of the world stands for (its user data).
+struct Tag {
+  std::optional<std::size_t> obstacle;
+  std::string what;
+};
+
+// Convex pieces of a polygon with holes, each counter-clockwise: CGAL's approximate convex
+// partition (Hertel–Mehlhorn: at most four times the optimum) for a polygon without holes, and
+// the triangles of its constrained Delaunay triangulation inside the polygon otherwise.
+std::vector<CPolygon> convex_pieces(const CPolygonWithHoles& polygon) {
+  std::vector<CPolygon> out;
+  if (!polygon.has_holes()) {
+    CPolygon outer = detail::counterclockwise(polygon.outer_boundary());
+    if (outer.is_convex()) return {outer};
+    using Traits = CGAL::Partition_traits_2<Kernel>;
+    std::list<Traits::Polygon_2> parts;
+    CGAL::approx_convex_partition_2(outer.vertices_begin(), outer.vertices_end(), std::back_inserter(parts));
+    for (const auto& p : parts) out.emplace_back(p.vertices_begin(), p.vertices_end());
+    return out;
+  }
+  // Faces inside the polygon lie an odd number of constraints away from the infinite face:
+  // flood each nesting level from the faces just across the previous level's constraints.
+  struct FaceInfo {
+    int depth = -1;
+  };
+  using Vb = CGAL::Triangulation_vertex_base_2<Kernel>;
+  using Fb = CGAL::Constrained_triangulation_face_base_2<Kernel, CGAL::Triangulation_face_base_with_info_2<FaceInfo, Kernel>>;
+  using Tds = CGAL::Triangulation_data_structure_2<Vb, Fb>;
+  using Cdt = CGAL::Constrained_Delaunay_triangulation_2<Kernel, Tds, CGAL::Exact_predicates_tag>;
+  Cdt cdt;
+  auto insert_ring = [&](const CPolygon& ring) {
+    for (auto e = ring.edges_begin(); e != ring.edges_end(); ++e) cdt.insert_constraint(e->source(), e->target());
+  };
+  insert_ring(polygon.outer_boundary());
+  for (auto h = polygon.holes_begin(); h != polygon.holes_end(); ++h) insert_ring(*h);
+  std::vector<Cdt::Edge> border;
+  auto flood = [&](Cdt::Face_handle start, int depth) {
+    if (start->info().depth != -1) return;
+    std::vector<Cdt::Face_handle> stack{start};
+    start->info().depth = depth;
+    while (!stack.empty()) {
+      const Cdt::Face_handle f = stack.back();
+      stack.pop_back();
+      for (int i = 0; i < 3; ++i) {
+        const Cdt::Face_handle n = f->neighbor(i);
+        if (n->info().depth != -1) continue;
+        if (cdt.is_constrained(Cdt::Edge(f, i))) {
+          border.emplace_back(f, i);
+        } else {
+          n->info().depth = depth;
+          stack.push_back(n);
+        }
+      }
+    }
+  };
+  flood(cdt.infinite_face(), 0);
+  while (!border.empty()) {
+    const Cdt::Edge e = border.back();
+    border.pop_back();
+    const Cdt::Face_handle n = e.first->neighbor(e.second);
+    if (n->info().depth == -1) flood(n, e.first->info().depth + 1);
+  }
+  for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f) {
+    if (f->info().depth % 2 == 1) {
+      CPolygon t;
+      for (int i = 0; i < 3; ++i) t.push_back(f->vertex(i)->point());
+      out.push_back(detail::counterclockwise(t));
+    }
+  }
+  return out;
+}
+
+// An FCL convex prism over a convex polygon (doubles), from z = -half_height to +half_height.
+std::shared_ptr<Geometry> prism(const std::vector<Point2>& ring, double half_height) {
+  const int n = static_cast<int>(ring.size());
+  auto vertices = std::make_shared<std::vector<fcl::Vector3<double>>>();
+  for (const Point2& p : ring) vertices->emplace_back(p.x(), p.y(), -half_height);
+  for (const Point2& p : ring) vertices->emplace_back(p.x(), p.y(), half_height);
+  // Faces as FCL reads them: a vertex count, then that many indices, counter-clockwise seen
+  // from outside.
+  auto faces = std::make_shared<std::vector<int>>();
+  faces->push_back(n);  // bottom, seen from below: clockwise in the plane
+  for (int i = n - 1; i >= 0; --i) faces->push_back(i);
+  faces->push_back(n);  // top
+  for (int i = 0; i < n; ++i) faces->push_back(n + i);
+  for (int i = 0; i < n; ++i) {
+    const int j = (i + 1) % n;
+    faces->insert(faces->end(), {4, i, j, n + j, n + i});
+  }
+  return std::make_shared<fcl::Convex<double>>(vertices, n + 2, faces);
+}
+
+std::vector<Point2> doubles(const CPolygon& p) {
+  std::vector<Point2> out;
+  for (const CPoint& v : p.container()) out.push_back(detail::to_point2(v));
+  return out;
+}
+
+bool is_axis_rectangle(const Polygon& p) {
+  if (p.vertices.size() != 4) return false;
+  for (std::size_t i = 0; i < 4; ++i) {
+    const ExactPoint2& a = p.vertices[i];
+    const ExactPoint2& b = p.vertices[(i + 1) % 4];
+    if (!(a.x == b.x) && !(a.y == b.y)) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+// --- robots ------------------------------------------------------------------------------
+
+struct CollisionRobot::Impl {
+  std::string name;
+  std::vector<std::vector<Point2>> rings;  // the convex pieces, body frame
+  std::vector<std::shared_ptr<Geometry>> pieces;
+  double radius = 0;
+};
+
+namespace {
+
+constexpr double kRobotHalfHeight = 1.0;  // scaled with the robot below
+
+std::shared_ptr<const CollisionRobot::Impl> robot_from(const std::string& name, const std::vector<std::vector<Point2>>& rings) {
+  auto impl = std::make_shared<CollisionRobot::Impl>();
+  impl->name = name;
+  impl->rings = rings;
+  for (const auto& r : rings) {
+    for (const Point2& p : r) impl->radius = std::max(impl->radius, p.norm());
+  }
+  // The robot's prisms reach half as far in z as the obstacles' (both far beyond any in-plane
+  // size), so every contact FCL finds is a contact in the plane.
+  const double half = std::max(kRobotHalfHeight, 1e3 * impl->radius);
+  for (const auto& r : rings) impl->pieces.push_back(prism(r, half));
+  return impl;
+}
+
+}  // namespace
+
+CollisionRobot CollisionRobot::rigid(const Robot& robot) {
+  if (robot.is_point()) throw InvalidArgument("a collision robot needs an outline; '" + robot.name + "' is a point");
+  std::vector<std::vector<Point2>> rings;
+  for (const CPolygon& piece : convex_pieces(CPolygonWithHoles(detail::to_cgal(robot.shape)))) rings.push_back(doubles(piece));
+  return CollisionRobot(robot_from(robot.name, rings));
+}
+
+CollisionRobot CollisionRobot::box(double width, double height) {
+  if (!(std::isfinite(width) && std::isfinite(height) && width > 0 && height > 0)) {
+    throw InvalidArgument("a box robot needs a finite positive width and height");
+  }
+  const double w = width / 2, h = height / 2;
+  return CollisionRobot(robot_from("rect", {{{-w, -h}, {w, -h}, {w, h}, {-w, h}}}));
+}
+
+const std::string& CollisionRobot::name() const { return impl_->name; }
+std::size_t CollisionRobot::pieces() const { return impl_->pieces.size(); }
+double CollisionRobot::radius() const { return impl_->radius; }
+
+// --- the world ---------------------------------------------------------------------------
+
+struct CollisionWorld::Impl {
+  std::vector<std::unique_ptr<Object>> objects;
+  std::vector<Tag> tags;  // by object
+  fcl::DynamicAABBTreeCollisionManager<double> manager;
+  double half_height = 1.0;
+  std::optional<Box2> bounds;     // a robot point outside or on it hits "bounds"
+  std::optional<Box2> enclosed;   // the box the enclosure walls fill: beyond it hits "enclosure"
+
+  void add(std::shared_ptr<Geometry> geometry, const fcl::Transform3<double>& where, Tag tag) {
+    auto object = std::make_unique<Object>(std::move(geometry), where);
+    tags.push_back(std::move(tag));
+    objects.push_back(std::move(object));
+  }
+  void add_piece(const std::vector<Point2>& ring, const Tag& tag) { add(prism(ring, half_height), fcl::Transform3<double>::Identity(), tag); }
+
+  // Objects store their index in the tag table as user data (set once all are added, since the
+  // vectors may move while growing).
+  void finish() {
+    std::vector<Object*> raw;
+    for (std::size_t i = 0; i < objects.size(); ++i) {
+      objects[i]->setUserData(reinterpret_cast<void*>(i + 1));
+      objects[i]->computeAABB();
+      raw.push_back(objects[i].get());
+    }
+    manager.registerObjects(raw);
+    manager.setup();
+  }
+  const Tag& tag_of(const Object* o) const {
+    return tags[reinterpret_cast<std::size_t>(o->getUserData()) - 1];
+  }
+};
+
+CollisionWorld::CollisionWorld(const Scene& scene) : impl_(std::make_unique<Impl>()) {
+  validate(scene);
+  // Far beyond any in-plane size: the scene's extent (coordinates are at most 1e100 in size).
+  const Box2 e = extent(scene);
+  const double size = std::max({1.0, (e.max - e.min).maxCoeff(), e.min.cwiseAbs().maxCoeff(), e.max.cwiseAbs().maxCoeff()});
+  impl_->half_height = 1e4 * size;
+  for (std::size_t i = 0; i < scene.obstacles.size(); ++i) {
+    const Obstacle& o = scene.obstacles[i];
+    const Tag tag{i, o.name};
+    if (o.shape.holes.empty() && is_axis_rectangle(o.shape.outer)) {
+      const ExactBox2 b = bounding_box(o.shape.outer);
+      const Point2 lo = b.min.approx(), hi = b.max.approx();
+      fcl::Transform3<double> where = fcl::Transform3<double>::Identity();
+      where.translation() = fcl::Vector3<double>((lo.x() + hi.x()) / 2, (lo.y() + hi.y()) / 2, 0);
+      impl_->add(std::make_shared<fcl::Box<double>>(hi.x() - lo.x(), hi.y() - lo.y(), 2 * impl_->half_height), where, tag);
+      continue;
+    }
+    for (const CPolygon& piece : convex_pieces(detail::to_cgal(o.shape))) impl_->add_piece(doubles(piece), tag);
+  }
+  // Walls: a frame around the bounds, and what lies outside the enclosures within a box around
+  // everything, as convex pieces.
+  const double margin = size;
+  if (scene.bounds) {
+    const Point2 lo = scene.bounds->min.approx(), hi = scene.bounds->max.approx();
+    impl_->bounds = Box2{lo, hi};
+    const double w = hi.x() - lo.x(), h = hi.y() - lo.y();
+    auto wall = [&](double cx, double cy, double sx, double sy) {
+      fcl::Transform3<double> where = fcl::Transform3<double>::Identity();
+      where.translation() = fcl::Vector3<double>(cx, cy, 0);
+      impl_->add(std::make_shared<fcl::Box<double>>(sx, sy, 2 * impl_->half_height), where, Tag{std::nullopt, "bounds"});
+    };
+    wall(lo.x() - margin / 2, (lo.y() + hi.y()) / 2, margin, h + 2 * margin);  // left
+    wall(hi.x() + margin / 2, (lo.y() + hi.y()) / 2, margin, h + 2 * margin);  // right
+    wall((lo.x() + hi.x()) / 2, lo.y() - margin / 2, w, margin);               // below
+    wall((lo.x() + hi.x()) / 2, hi.y() + margin / 2, w, margin);               // above
+  }
+  if (!scene.enclosures.empty()) {
+    std::vector<Region> inside;
+    for (const Polygon& p : scene.enclosures) inside.emplace_back(p);
+    const ExactBox2 big{{Decimal::from_double(std::floor(e.min.x() - margin)), Decimal::from_double(std::floor(e.min.y() - margin))},
+                        {Decimal::from_double(std::ceil(e.max.x() + margin)), Decimal::from_double(std::ceil(e.max.y() + margin))}};
+    const Region outside = Region::box(big).subtracted(Region::union_of(inside));
+    impl_->enclosed = Box2{big.min.approx(), big.max.approx()};
+    for (const CPolygonWithHoles& p : outside.impl().polygons) {
+      for (const CPolygon& piece : convex_pieces(p)) impl_->add_piece(doubles(piece), Tag{std::nullopt, "enclosure"});
+    }
+  }
+  impl_->finish();
+}
+
+CollisionWorld::~CollisionWorld() = default;
+CollisionWorld::CollisionWorld(CollisionWorld&&) noexcept = default;
+CollisionWorld& CollisionWorld::operator=(CollisionWorld&&) noexcept = default;
+
+std::size_t CollisionWorld::objects() const { return impl_->objects.size(); }
+
+namespace {
+
+fcl::Transform3<double> transform_of(const Pose2& pose) {
+  fcl::Transform3<double> t = fcl::Transform3<double>::Identity();
+  t.linear() = Eigen::AngleAxisd(pose.theta, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  t.translation() = fcl::Vector3<double>(pose.position.x(), pose.position.y(), 0);
+  return t;
+}
+
+struct CollideData {
+  fcl::CollisionRequest<double> request;
+  const Object* hit = nullptr;
+  const Object* robot_piece = nullptr;
+};
+
+bool collide_callback(Object* a, Object* b, void* data) {
+  auto* d = static_cast<CollideData*>(data);
+  fcl::CollisionResult<double> result;
+  fcl::collide(a, b, d->request, result);
+  if (result.isCollision()) {
+    d->hit = a == d->robot_piece ? b : a;
+    return true;  // stop: one contact answers the query
+  }
+  return false;
+}
+
+struct DistanceData {
+  fcl::DistanceRequest<double> request;
+  const Object* robot_piece = nullptr;
+  double best = std::numeric_limits<double>::infinity();
+  const Object* nearest = nullptr;
+};
+
+bool distance_callback(Object* a, Object* b, void* data, double& dist) {
+  auto* d = static_cast<DistanceData*>(data);
+  fcl::DistanceResult<double> result;
+  fcl::distance(a, b, d->request, result);
+  const double r = std::max(0.0, result.min_distance);
+  if (r < d->best) {
+    d->best = r;
+    d->nearest = a == d->robot_piece ? b : a;
+  }
+  dist = d->best;
+  return d->best <= 0;  // touching or overlapping: nothing is nearer
+}
+
+}  // namespace
+
+CollisionHit CollisionWorld::collides(const CollisionRobot& robot, const Pose2& pose) const {
+  // Beyond the bounds (or the enclosures' walls) the walls may be too thin to meet the robot:
+  // any robot vertex outside the bounds, or on them, is a collision with them.
+  if (impl_->bounds || impl_->enclosed) {
+    const Eigen::Rotation2Dd turn(pose.theta);
+    for (const auto& ring : robot.impl().rings) {
+      for (const Point2& v : ring) {
+        const Point2 p = turn * v + pose.position;
+        if (impl_->bounds && !((p.array() > impl_->bounds->min.array()).all() && (p.array() < impl_->bounds->max.array()).all())) {
+          return {true, std::nullopt, "bounds"};
+        }
+        if (impl_->enclosed && !((p.array() > impl_->enclosed->min.array()).all() && (p.array() < impl_->enclosed->max.array()).all())) {
+          return {true, std::nullopt, "enclosure"};
+        }
+      }
+    }
+  }
+  const fcl::Transform3<double> where = transform_of(pose);
+  for (const auto& piece : robot.impl().pieces) {
+    Object object(piece, where);
+    object.computeAABB();
+    CollideData data;
+    data.robot_piece = &object;
+    impl_->manager.collide(&object, &data, collide_callback);
+    if (data.hit) {
+      const Tag& tag = impl_->tag_of(data.hit);
+      return {true, tag.obstacle, tag.what};
+    }
+  }
+  return {};
+}
+
+std::vector<bool> CollisionWorld::collides(const CollisionRobot& robot, const std::vector<Pose2>& poses) const {
+  std::vector<bool> out;
+  out.reserve(poses.size());
+  for (const Pose2& p : poses) out.push_back(collides(robot, p).colliding);
+  return out;
+}
+
+Clearance CollisionWorld::clearance(const CollisionRobot& robot, const Pose2& pose) const {
+  if (const CollisionHit hit = collides(robot, pose); hit.colliding) return {0.0, hit.obstacle, hit.what};
+  const fcl::Transform3<double> where = transform_of(pose);
+  Clearance out{std::numeric_limits<double>::infinity(), std::nullopt, {}};
+  for (const auto& piece : robot.impl().pieces) {
+    Object object(piece, where);
+    object.computeAABB();
+    DistanceData data;
+    data.request.gjk_solver_type = fcl::GST_INDEP;  // libccd's box-box distance is wrong (FCL issue 508)
+    data.request.distance_tolerance = 1e-12;
+    data.robot_piece = &object;
+    impl_->manager.distance(&object, &data, distance_callback);
+    if (data.nearest && data.best < out.distance) {
+      const Tag& tag = impl_->tag_of(data.nearest);
+      out = {data.best, tag.obstacle, tag.what};
+    }
+  }
+  return out;
+}
+
+}  // namespace cspace

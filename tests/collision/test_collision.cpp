@@ -1,0 +1,94 @@
+// SPDX-License-Identifier: MIT
+#include <cspace/collision.hpp>
+#include <cspace/error.hpp>
+#include <cspace/scene_io.hpp>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <thread>
+
+namespace cspace {
+namespace {
+
+TEST(Collision, BoxBoxDistanceIsRightUnlikeLibccd) {
+  // FCL issue 508: two unit boxes 4 apart (centre to centre) are 3 apart; libccd says 3.16.
+  const CollisionWorld world(parse_scene("rect A -0.5 -0.5 1 1\n"));
+  const Clearance c = world.clearance(CollisionRobot::box(1, 1), Pose2{{4, 0}, 0});
+  EXPECT_NEAR(c.distance, 3.0, 1e-9);
+  EXPECT_EQ(c.what, "A");
+  ASSERT_TRUE(c.obstacle.has_value());
+  EXPECT_EQ(*c.obstacle, 0u);
+}
+
+TEST(Collision, HitsNameTheObstacleAndTheBounds) {
+  const CollisionWorld world(parse_scene("bounds 0 0 10 10\nrect A 3 3 1 4\nrect B 6 5 3 2\n"));
+  const CollisionRobot box = CollisionRobot::box(1, 0.5);
+  EXPECT_FALSE(world.collides(box, Pose2{{1, 1}, 0}).colliding);
+  const CollisionHit a = world.collides(box, Pose2{{3.2, 5}, 0});
+  EXPECT_TRUE(a.colliding);
+  EXPECT_EQ(a.what, "A");
+  const CollisionHit b = world.collides(box, Pose2{{7, 4.9}, 0});
+  EXPECT_EQ(b.what, "B");
+  // Beyond the bounds, however far: a collision with them, not an error.
+  EXPECT_EQ(world.collides(box, Pose2{{0.2, 5}, 0}).what, "bounds");
+  EXPECT_EQ(world.collides(box, Pose2{{1e6, 5}, 0}).what, "bounds");
+  // Turned 90 degrees the 1 x 0.5 box is 0.5 wide: it fits at x = 2.7 beside A (which starts
+  // at x = 3), but not unturned.
+  EXPECT_FALSE(world.collides(box, Pose2{{2.7, 5}, M_PI / 2}).colliding);
+  EXPECT_TRUE(world.collides(box, Pose2{{2.7, 5}, 0}).colliding);
+  // Clearance: 0.5 sideways from A's left edge.
+  EXPECT_NEAR(world.clearance(box, Pose2{{2, 5}, 0}).distance, 0.5, 1e-9);
+  EXPECT_EQ(world.clearance(box, Pose2{{3.2, 5}, 0}).distance, 0.0);
+}
+
+TEST(Collision, NonConvexAndHoledObstaclesAreSplitIntoPieces) {
+  // A U and a square with a hole: inside the U's gap and inside the hole are free.
+  const Scene s = parse_scene(
+      "obstacle U 0 0 6 0 6 6 4 6 4 2 2 2 2 6 0 6\n"
+      "rect H 10 0 6 6\nhole H 11 1 15 1 15 5 11 5\n");
+  const CollisionWorld world(s);
+  EXPECT_GE(world.objects(), 4u);
+  const CollisionRobot small = CollisionRobot::box(0.5, 0.5);
+  EXPECT_FALSE(world.collides(small, Pose2{{3, 4}, 0}).colliding);   // in the U's gap
+  EXPECT_TRUE(world.collides(small, Pose2{{1, 4}, 0}).colliding);    // in its left arm
+  EXPECT_FALSE(world.collides(small, Pose2{{13, 3}, 0.3}).colliding);  // in the hole
+  EXPECT_EQ(world.collides(small, Pose2{{10.5, 3}, 0}).what, "H");    // in the ring
+  EXPECT_NEAR(world.clearance(small, Pose2{{13, 3}, 0}).distance, 1.75, 1e-9);
+}
+
+TEST(Collision, RobotsFromScenesAndBadSizes) {
+  const Scene r = parse_scene("robot L 0 0 2 0 2 1 1 1 1 2 0 2\n");
+  const CollisionRobot l = CollisionRobot::rigid(*r.robot);
+  EXPECT_EQ(l.name(), "L");
+  EXPECT_GE(l.pieces(), 2u);
+  EXPECT_NEAR(l.radius(), std::sqrt(5.0), 1e-12);
+  EXPECT_THROW(CollisionRobot::box(0, 1), InvalidArgument);
+  EXPECT_THROW(CollisionRobot::box(1, NAN), InvalidArgument);
+  EXPECT_THROW(CollisionRobot::rigid(Robot{"p", {}}), InvalidArgument);
+}
+
+TEST(Collision, BatchesAndThreadsAgreeWithSingleQueries) {
+  const CollisionWorld world(read_scene_file(std::string(CSPACE_DATA_DIR) + "/env2.scene"));
+  const CollisionRobot box = CollisionRobot::box(1, 0.5);
+  std::vector<Pose2> poses;
+  for (int i = 0; i < 2000; ++i) poses.push_back(Pose2{{std::fmod(0.05 * i, 10.0), std::fmod(0.0371 * i, 10.0)}, 0.01 * i});
+  const std::vector<bool> batch = world.collides(box, poses);
+  std::vector<bool> one;
+  for (const Pose2& p : poses) one.push_back(world.collides(box, p).colliding);
+  EXPECT_EQ(batch, one);
+  // Two threads on one world, each writing its own bytes (not std::vector<bool>'s shared bits).
+  std::vector<char> two(poses.size());
+  std::thread a([&] { for (std::size_t i = 0; i < poses.size(); i += 2) two[i] = world.collides(box, poses[i]).colliding; });
+  std::thread b([&] { for (std::size_t i = 1; i < poses.size(); i += 2) two[i] = world.collides(box, poses[i]).colliding; });
+  a.join();
+  b.join();
+  EXPECT_EQ(std::vector<bool>(two.begin(), two.end()), one);
+  std::size_t hits = 0;
+  for (bool h : one) hits += h;
+  EXPECT_GT(hits, 100u);
+  EXPECT_LT(hits, poses.size() - 100);
+}
+
+}  // namespace
+}  // namespace cspace
