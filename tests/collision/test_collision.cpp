@@ -90,5 +90,48 @@ TEST(Collision, BatchesAndThreadsAgreeWithSingleQueries) {
   EXPECT_LT(hits, poses.size() - 100);
 }
 
+TEST(Collision, ChainsHitObstaclesWallsAndThemselves) {
+  const CollisionWorld world(parse_scene("bounds -5 -5 5 5\nrect W 2.5 -0.5 1 1\nrect T 0 2 3 1\n"));
+  const CollisionRobot chain = CollisionRobot::chain({{1, 0}, {1, 0}, {1, 0}});
+  EXPECT_TRUE(chain.is_chain());
+  EXPECT_EQ(chain.links().size(), 3u);
+  // Straight along +x from the origin: the third link reaches x = 3, into W.
+  const CollisionHit w = world.collides(chain, ChainPose{{{0, 0}, 0}, {0, 0, 0}});
+  EXPECT_TRUE(w.colliding);
+  EXPECT_EQ(w.what, "W");
+  // Straight along -x: free, 2 below T (width 0: a segment).
+  const ChainPose left{{{0, 0}, M_PI}, {0, 0, 0}};
+  EXPECT_FALSE(world.collides(chain, left).colliding);
+  EXPECT_NEAR(world.clearance(chain, left).distance, 2.0, 1e-9);
+  // Folded: link 2 turns back by 0.9 pi and link 3 again, so link 3 crosses link 1.
+  const CollisionHit self = world.collides(chain, ChainPose{{{0, -2}, 0}, {0, 0.9 * M_PI, 0.9 * M_PI}});
+  EXPECT_TRUE(self.colliding);
+  EXPECT_EQ(self.what, "links 1 and 3");
+  EXPECT_FALSE(self.obstacle.has_value());
+  // Neighbours share a joint and never count: folded back exactly onto link 1.
+  EXPECT_FALSE(world.collides(CollisionRobot::chain({{1, 0}, {1, 0}}), ChainPose{{{0, -2}, 0}, {0, M_PI}}).colliding);
+  // Beyond the bounds.
+  EXPECT_EQ(world.collides(chain, ChainPose{{{4, -4}, -M_PI / 2}, {0, 0, 0}}).what, "bounds");
+  // A wide link is a box: 0.5 wide along y = 1.6 reaches y = 1.85, a 0.15 gap to T.
+  const CollisionRobot wide = CollisionRobot::chain({{1, 0.5}});
+  EXPECT_NEAR(world.clearance(wide, ChainPose{{{0.5, 1.6}, 0}, {0}}).distance, 0.15, 1e-9);
+  EXPECT_TRUE(world.collides(wide, ChainPose{{{0.5, 1.8}, 0}, {0}}).colliding);
+}
+
+TEST(Collision, BadChainsAndPosesAreRefused) {
+  EXPECT_THROW(CollisionRobot::chain({}), InvalidArgument);
+  EXPECT_THROW(CollisionRobot::chain({{1, -0.1}}), InvalidArgument);
+  EXPECT_THROW(CollisionRobot::chain({{1, NAN}}), InvalidArgument);
+  EXPECT_THROW(CollisionRobot::chain({{0, 0}}), InvalidArgument);
+  EXPECT_THROW(CollisionRobot::chain({{INFINITY, 0}}), InvalidArgument);
+  const CollisionWorld world(parse_scene("rect A 0 0 1 1\n"));
+  const CollisionRobot chain = CollisionRobot::chain({{1, 0}, {1, 0}});
+  EXPECT_THROW(world.collides(chain, ChainPose{{{5, 5}, 0}, {0}}), InvalidArgument);
+  EXPECT_THROW(world.collides(chain, ChainPose{{{5, 5}, 0}, {0, NAN}}), InvalidArgument);
+  EXPECT_THROW(world.collides(chain, ChainPose{{{5, INFINITY}, 0}, {0, 0}}), InvalidArgument);
+  EXPECT_THROW(world.collides(chain, Pose2{{5, 5}, 0}), InvalidArgument);
+  EXPECT_THROW(world.collides(CollisionRobot::box(1, 1), ChainPose{{{5, 5}, 0}, {0}}), InvalidArgument);
+}
+
 }  // namespace
 }  // namespace cspace

@@ -64,9 +64,16 @@ Exact exact_answer(const Scene& scene, const Polygon& robot) {
   double nearest = HUGE_VAL;
   const Region r{robot};
   const std::vector<detail::CSegment> robot_edges = segments_of(robot);
+  const ExactBox2 rb = bounding_box(robot);
   for (const Obstacle& o : scene.obstacles) {
-    const Region q{o.shape};
-    const Relation rel = relate(r, q);
+    // Boxes apart by more than kNear (exactly): the shapes are apart too; only the distance is
+    // needed then.
+    const ExactBox2 ob = bounding_box(o.shape.outer);
+    const Decimal gap = Decimal::parse("0.000000001");
+    const bool apart = rb.max.x + gap < ob.min.x || ob.max.x + gap < rb.min.x || rb.max.y + gap < ob.min.y ||
+                       ob.max.y + gap < rb.min.y;
+    const Region q = apart ? Region() : Region{o.shape};
+    const Relation rel = apart ? Relation{} : relate(r, q);
     if (rel.contact == Contact::overlapping) {
       e.colliding = true;
       // To separate them takes a move of at least area / perimeter of their intersection.

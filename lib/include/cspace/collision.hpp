@@ -15,11 +15,34 @@
 
 namespace cspace {
 
-/// A rigid planar robot prepared for collision checks: its outline (body frame, reference
+/// One link of a planar kinematic chain.
+struct ChainLink {
+  double length = 1.0;  ///< along the link (world units, finite, > 0)
+  double width = 0.0;   ///< across it (finite, >= 0); 0: a line segment, as in OMPL's kinematic-chain demo
+};
+
+/// Where a chain stands: its base pose and one joint angle per link (radians). Link i points
+/// along the base heading plus joints[0] + … + joints[i]: each joint turns its link relative to
+/// the previous one (the first relative to the base heading). Link 0 starts at the base.
+struct ChainPose {
+  Pose2 base;                 ///< position and heading of the chain's base
+  std::vector<double> joints; ///< radians, one per link
+};
+
+/// A planar robot prepared for collision checks. Rigid: its outline (body frame, reference
 /// point at the origin) split into convex pieces (CGAL's approximate convex partition,
-/// Hertel–Mehlhorn), each an FCL convex prism. Immutable; cheap to copy (shared geometry).
+/// Hertel–Mehlhorn), each an FCL convex prism. Chain: one FCL box per link. Immutable; cheap
+/// to copy (shared geometry).
 class CSPACE_EXPORT CollisionRobot {
  public:
+  /// A planar chain; InvalidArgument for no links, or a length or width that is not finite,
+  /// a length not positive or a width negative.
+  static CollisionRobot chain(const std::vector<ChainLink>& links);
+  /// True for a chain.
+  bool is_chain() const;
+  /// The chain's links (empty for a rigid robot).
+  const std::vector<ChainLink>& links() const;
+
   /// The robot of a scene (`robot` statement, `--robot FILE`). InvalidArgument for a point
   /// robot (no outline): check a point with CollisionWorld::locate-style queries instead.
   static CollisionRobot rigid(const Robot& robot);
@@ -85,6 +108,15 @@ class CSPACE_EXPORT CollisionWorld {
   std::vector<bool> collides(const CollisionRobot& robot, const std::vector<Pose2>& poses) const;
   /// Distance from `robot` at `pose` to the nearest obstacle or wall; 0 when colliding.
   Clearance clearance(const CollisionRobot& robot, const Pose2& pose) const;
+
+  /// Whether a chain at `pose` hits an obstacle or a wall (`what` names it) or itself: two
+  /// links that are not neighbours overlap or touch (`what` = "links I and J", 1-based).
+  /// InvalidArgument when `robot` is not a chain, the joint count is not its link count, or an
+  /// angle or the base is not finite.
+  CollisionHit collides(const CollisionRobot& robot, const ChainPose& pose) const;
+  /// Distance from a chain at `pose` to the nearest obstacle or wall (not to itself); 0 when
+  /// it collides (with anything, itself included).
+  Clearance clearance(const CollisionRobot& robot, const ChainPose& pose) const;
 
   /// Number of FCL objects in the world (boxes, convex pieces, wall pieces).
   std::size_t objects() const;

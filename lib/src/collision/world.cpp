@@ -151,6 +151,8 @@ bool is_axis_rectangle(const Polygon& p) {
 // --- robots ------------------------------------------------------------------------------
 
 struct CollisionRobot::Impl {
+  bool chain = false;
+  std::vector<ChainLink> links;
   std::string name;
   std::vector<std::vector<Point2>> rings;  // the convex pieces, body frame
   std::vector<std::shared_ptr<Geometry>> pieces;
@@ -178,6 +180,7 @@ std::shared_ptr<const CollisionRobot::Impl> robot_from(const std::string& name, 
 }  // namespace
 
 CollisionRobot CollisionRobot::rigid(const Robot& robot) {
+  // (A chain is made by chain(); rigid robots keep their outline's convex pieces.)
   if (robot.is_point()) throw InvalidArgument("a collision robot needs an outline; '" + robot.name + "' is a point");
   std::vector<std::vector<Point2>> rings;
   for (const CPolygon& piece : convex_pieces(CPolygonWithHoles(detail::to_cgal(robot.shape)))) rings.push_back(doubles(piece));
@@ -191,6 +194,34 @@ CollisionRobot CollisionRobot::box(double width, double height) {
   const double w = width / 2, h = height / 2;
   return CollisionRobot(robot_from("rect", {{{-w, -h}, {w, -h}, {w, h}, {-w, h}}}));
 }
+
+CollisionRobot CollisionRobot::chain(const std::vector<ChainLink>& links) {
+  if (links.empty()) throw InvalidArgument("a chain needs at least one link");
+  auto impl = std::make_shared<Impl>();
+  impl->chain = true;
+  impl->links = links;
+  impl->name = "chain";
+  double reach = 0;
+  for (std::size_t i = 0; i < links.size(); ++i) {
+    const ChainLink& l = links[i];
+    if (!(std::isfinite(l.length) && l.length > 0)) {
+      throw InvalidArgument("chain link " + std::to_string(i + 1) + ": the length must be finite and positive");
+    }
+    if (!(std::isfinite(l.width) && l.width >= 0)) {
+      throw InvalidArgument("chain link " + std::to_string(i + 1) + ": the width must be finite and not negative");
+    }
+    reach += l.length;
+  }
+  impl->radius = reach;
+  const double half = std::max(kRobotHalfHeight, 1e3 * reach);
+  // A link is a box along its x axis, centred on the link's middle (width 0: a flat box, which
+  // FCL's GJK treats as the segment it is).
+  for (const ChainLink& l : links) impl->pieces.push_back(std::make_shared<fcl::Box<double>>(l.length, l.width, 2 * half));
+  return CollisionRobot(std::move(impl));
+}
+
+bool CollisionRobot::is_chain() const { return impl_->chain; }
+const std::vector<ChainLink>& CollisionRobot::links() const { return impl_->links; }
 
 const std::string& CollisionRobot::name() const { return impl_->name; }
 std::size_t CollisionRobot::pieces() const { return impl_->pieces.size(); }
@@ -334,7 +365,16 @@ bool distance_callback(Object* a, Object* b, void* data, double& dist) {
 
 }  // namespace
 
+namespace {
+
+void require_rigid(const CollisionRobot& robot) {
+  if (robot.is_chain()) throw InvalidArgument("a chain is placed by a ChainPose (base and joint angles), not a Pose2");
+}
+
+}  // namespace
+
 CollisionHit CollisionWorld::collides(const CollisionRobot& robot, const Pose2& pose) const {
+  require_rigid(robot);
   // Beyond the bounds (or the enclosures' walls) the walls may be too thin to meet the robot:
   // any robot vertex outside the bounds, or on them, is a collision with them.
   if (impl_->bounds || impl_->enclosed) {
@@ -374,6 +414,7 @@ std::vector<bool> CollisionWorld::collides(const CollisionRobot& robot, const st
 }
 
 Clearance CollisionWorld::clearance(const CollisionRobot& robot, const Pose2& pose) const {
+  require_rigid(robot);
   if (const CollisionHit hit = collides(robot, pose); hit.colliding) return {0.0, hit.obstacle, hit.what};
   const fcl::Transform3<double> where = transform_of(pose);
   Clearance out{std::numeric_limits<double>::infinity(), std::nullopt, {}};
@@ -382,6 +423,102 @@ Clearance CollisionWorld::clearance(const CollisionRobot& robot, const Pose2& po
     object.computeAABB();
     DistanceData data;
     data.request.gjk_solver_type = fcl::GST_INDEP;  // libccd's box-box distance is wrong (FCL issue 508)
+    data.request.distance_tolerance = 1e-12;
+    data.robot_piece = &object;
+    impl_->manager.distance(&object, &data, distance_callback);
+    if (data.nearest && data.best < out.distance) {
+      const Tag& tag = impl_->tag_of(data.nearest);
+      out = {data.best, tag.obstacle, tag.what};
+    }
+  }
+  return out;
+}
+
+// --- chains ------------------------------------------------------------------------------
+
+namespace {
+
+// Each link's transform (box centre and heading) for a chain pose, after checking the pose.
+std::vector<fcl::Transform3<double>> link_transforms(const CollisionRobot& robot, const ChainPose& pose) {
+  if (!robot.is_chain()) throw InvalidArgument("a ChainPose places a chain; this robot is rigid");
+  const std::vector<ChainLink>& links = robot.links();
+  if (pose.joints.size() != links.size()) {
+    throw InvalidArgument("the chain has " + std::to_string(links.size()) + " links but the pose gives " +
+                          std::to_string(pose.joints.size()) + " joint angles");
+  }
+  if (!pose.base.position.allFinite() || !std::isfinite(pose.base.theta)) throw InvalidArgument("the chain's base pose is not finite");
+  std::vector<fcl::Transform3<double>> out;
+  Point2 at = pose.base.position;
+  double heading = pose.base.theta;
+  for (std::size_t i = 0; i < links.size(); ++i) {
+    if (!std::isfinite(pose.joints[i])) throw InvalidArgument("joint angle " + std::to_string(i + 1) + " is not finite");
+    heading += pose.joints[i];
+    const Point2 direction(std::cos(heading), std::sin(heading));
+    out.push_back(transform_of(Pose2{at + direction * (links[i].length / 2), heading}));
+    at += direction * links[i].length;
+  }
+  return out;
+}
+
+}  // namespace
+
+CollisionHit CollisionWorld::collides(const CollisionRobot& robot, const ChainPose& pose) const {
+  const std::vector<fcl::Transform3<double>> where = link_transforms(robot, pose);
+  const std::vector<ChainLink>& links = robot.links();
+  const auto& pieces = robot.impl().pieces;
+  // The walls first (every link corner strictly inside the bounds), then the obstacles, then
+  // the links against each other.
+  if (impl_->bounds || impl_->enclosed) {
+    for (std::size_t i = 0; i < links.size(); ++i) {
+      const double hl = links[i].length / 2, hw = links[i].width / 2;
+      for (const auto& [u, v] : {std::pair{hl, hw}, std::pair{hl, -hw}, std::pair{-hl, hw}, std::pair{-hl, -hw}}) {
+        const fcl::Vector3<double> c = where[i] * fcl::Vector3<double>(u, v, 0);
+        const Point2 p(c.x(), c.y());
+        if (impl_->bounds && !((p.array() > impl_->bounds->min.array()).all() && (p.array() < impl_->bounds->max.array()).all())) {
+          return {true, std::nullopt, "bounds"};
+        }
+        if (impl_->enclosed && !((p.array() > impl_->enclosed->min.array()).all() && (p.array() < impl_->enclosed->max.array()).all())) {
+          return {true, std::nullopt, "enclosure"};
+        }
+      }
+    }
+  }
+  std::vector<Object> objects;
+  objects.reserve(links.size());
+  for (std::size_t i = 0; i < links.size(); ++i) {
+    objects.emplace_back(pieces[i], where[i]);
+    Object& object = objects.back();
+    CollideData data;
+    data.robot_piece = &object;
+    impl_->manager.collide(&object, &data, collide_callback);
+    if (data.hit) {
+      const Tag& tag = impl_->tag_of(data.hit);
+      return {true, tag.obstacle, tag.what};
+    }
+  }
+  // Self-collision between links that do not share a joint.
+  const fcl::CollisionRequest<double> request;
+  for (std::size_t i = 0; i < objects.size(); ++i) {
+    for (std::size_t j = i + 2; j < objects.size(); ++j) {
+      if (!objects[i].getAABB().overlap(objects[j].getAABB())) continue;
+      fcl::CollisionResult<double> result;
+      fcl::collide(&objects[i], &objects[j], request, result);
+      if (result.isCollision()) {
+        return {true, std::nullopt, "links " + std::to_string(i + 1) + " and " + std::to_string(j + 1)};
+      }
+    }
+  }
+  return {};
+}
+
+Clearance CollisionWorld::clearance(const CollisionRobot& robot, const ChainPose& pose) const {
+  if (const CollisionHit hit = collides(robot, pose); hit.colliding) return {0.0, hit.obstacle, hit.what};
+  const std::vector<fcl::Transform3<double>> where = link_transforms(robot, pose);
+  Clearance out{std::numeric_limits<double>::infinity(), std::nullopt, {}};
+  for (std::size_t i = 0; i < where.size(); ++i) {
+    Object object(robot.impl().pieces[i], where[i]);
+    DistanceData data;
+    data.request.gjk_solver_type = fcl::GST_INDEP;
     data.request.distance_tolerance = 1e-12;
     data.robot_piece = &object;
     impl_->manager.distance(&object, &data, distance_callback);
