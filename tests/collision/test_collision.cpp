@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <thread>
 
 namespace cspace {
@@ -116,6 +117,57 @@ TEST(Collision, ChainsHitObstaclesWallsAndThemselves) {
   const CollisionRobot wide = CollisionRobot::chain({{1, 0.5}});
   EXPECT_NEAR(world.clearance(wide, ChainPose{{{0.5, 1.6}, 0}, {0}}).distance, 0.15, 1e-9);
   EXPECT_TRUE(world.collides(wide, ChainPose{{{0.5, 1.8}, 0}, {0}}).colliding);
+}
+
+TEST(Collision, CertifiedMotionsCatchAWallTheDiscreteCheckStepsOver) {
+  // A wall 0.001 thick; the discrete check at 1 % of the space's extent (0.1) steps from
+  // x = 5.0 to 5.1 and never meets it; the certified check cannot miss it.
+  const CollisionWorld world(parse_scene("bounds 0 0 10 10\nrect W 5.03 0 0.001 10\n"));
+  const CollisionRobot tiny = CollisionRobot::box(0.001, 0.001);
+  const Pose2 a{{1, 5}, 0}, b{{9, 5}, 0};
+  const MotionResult discrete = world.motion_valid(tiny, a, b, MotionCheck::discrete, 0.01 * 10);
+  const MotionResult certified = world.motion_valid(tiny, a, b, MotionCheck::certified);
+  EXPECT_TRUE(discrete.valid);  // wrongly: the discrete check's known blind spot
+  EXPECT_EQ(discrete.checks, 81u);
+  EXPECT_FALSE(certified.valid);
+  EXPECT_EQ(certified.hit.what, "W");
+  // It stopped just before the wall: at most 1e-9 from contact, x within the last step of 5.0295.
+  EXPECT_NEAR(a.position.x() + certified.last_valid * 8, 5.0295, 1e-6);
+  std::printf("thin wall: discrete %zu checks (missed it), certified %zu checks (caught it)\n", discrete.checks,
+              certified.checks);
+  // The same motion turning as it goes, and a chain swinging through it.
+  EXPECT_FALSE(world.motion_valid(CollisionRobot::box(0.001, 0.2), a, Pose2{{9, 5}, 3.0}, MotionCheck::certified).valid);
+  const CollisionRobot arm = CollisionRobot::chain({{1, 0}, {1, 0}});
+  const ChainPose up{{{4, 5}, M_PI / 2}, {0, 0}}, right{{{4, 5}, 0}, {0, 0}};
+  EXPECT_FALSE(world.motion_valid(arm, up, right, MotionCheck::certified).valid);  // its tip sweeps x up to 6
+  EXPECT_TRUE(world.motion_valid(arm, up, ChainPose{{{4, 5}, M_PI}, {0, 0}}, MotionCheck::certified).valid);
+  EXPECT_THROW(world.motion_valid(tiny, a, b, MotionCheck::discrete, 0.0), InvalidArgument);
+}
+
+TEST(Collision, CertifiedAndDiscreteAgreeOnTheWriteUpsWorlds) {
+  // Motions between grid points of env1 and env2: the certified check never accepts a motion the
+  // discrete one (at 0.1 % of the extent) rejects, and counts its checks.
+  for (const char* name : {"env1", "env2"}) {
+    const CollisionWorld world(read_scene_file(std::string(CSPACE_DATA_DIR) + "/" + name + ".scene"));
+    const CollisionRobot box = CollisionRobot::box(1, 0.5);
+    std::size_t discrete_checks = 0, certified_checks = 0, motions = 0, valid = 0;
+    for (int i = 0; i < 40; ++i) {
+      const Pose2 a{{1 + (i % 8), 1 + (i / 8) * 2}, 0.3 * i}, b{{9 - (i % 5) * 2, 9 - (i % 7)}, -0.2 * i};
+      if (world.collides(box, a).colliding || world.collides(box, b).colliding) continue;
+      const MotionResult d = world.motion_valid(box, a, b, MotionCheck::discrete, 0.01);
+      const MotionResult c = world.motion_valid(box, a, b, MotionCheck::certified);
+      if (!d.valid) {
+        EXPECT_FALSE(c.valid) << name << " motion " << i;
+      }
+      ++motions;
+      valid += c.valid;
+      discrete_checks += d.checks;
+      certified_checks += c.checks;
+    }
+    EXPECT_GT(motions, 10u);
+    std::printf("%s: %zu motions (%zu valid), discrete (step 0.01) %zu checks, certified %zu checks\n", name, motions,
+                valid, discrete_checks, certified_checks);
+  }
 }
 
 TEST(Collision, BadChainsAndPosesAreRefused) {

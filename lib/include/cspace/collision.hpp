@@ -81,6 +81,25 @@ struct Clearance {
   std::string what;                     ///< its name, "bounds" or "enclosure"
 };
 
+/// How CollisionWorld::motion_valid checks a straight motion.
+enum class MotionCheck {
+  /// States `resolution` apart along the motion (as OMPL's DiscreteMotionValidator): fast, but
+  /// an obstacle thinner than the step can be stepped over.
+  discrete,
+  /// Certified: from each state, a step no longer than its clearance divided by a bound on how
+  /// far any robot point moves per unit of motion, so no collision is missed however thin the
+  /// obstacle. A state closer than 1e-9 to contact counts as colliding.
+  certified,
+};
+
+/// The verdict on a motion.
+struct MotionResult {
+  bool valid = true;         ///< no state of the motion collides
+  std::size_t checks = 0;    ///< collision and clearance queries made
+  double last_valid = 1.0;   ///< fraction of the motion checked free before the first bad state (1 when valid)
+  CollisionHit hit;          ///< what that state hits
+};
+
 /// A scene as FCL collision geometry, built once: rectangles are FCL boxes, other polygons
 /// (non-convex ones and ones with holes too) convex pieces (CGAL's convex partition, or its
 /// constrained Delaunay triangulation for polygons with holes) as FCL convex prisms, the bounds
@@ -117,6 +136,20 @@ class CSPACE_EXPORT CollisionWorld {
   /// Distance from a chain at `pose` to the nearest obstacle or wall (not to itself); 0 when
   /// it collides (with anything, itself included).
   Clearance clearance(const CollisionRobot& robot, const ChainPose& pose) const;
+
+  /// Whether the straight motion from `a` to `b` is free: positions move linearly, the heading
+  /// turns the shorter way. `resolution` is the discrete mode's step in the distance
+  /// |Δposition| + 0.5 |Δheading| (OMPL's SE(2) metric); the certified mode steps by
+  /// clearance / (|Δposition| + radius · |Δheading|). InvalidArgument unless resolution > 0.
+  MotionResult motion_valid(const CollisionRobot& robot, const Pose2& a, const Pose2& b, MotionCheck mode,
+                            double resolution = 0.01) const;
+  /// The same for a chain: base as above, every joint the shorter way round (wrap-around, as in
+  /// OMPL's kinematic-chain demo); the discrete step is in Σ|Δjoint| + |Δbase| + 0.5 |Δheading|.
+  /// The certified step bounds each link point's motion by |Δbase| plus, for the base heading
+  /// and every joint before it, the turn times that point's distance from the joint; self-
+  /// collision is certified too (non-adjacent links' distance over twice that bound).
+  MotionResult motion_valid(const CollisionRobot& robot, const ChainPose& a, const ChainPose& b, MotionCheck mode,
+                            double resolution = 0.01) const;
 
   /// Number of FCL objects in the world (boxes, convex pieces, wall pieces).
   std::size_t objects() const;

@@ -530,4 +530,144 @@ Clearance CollisionWorld::clearance(const CollisionRobot& robot, const ChainPose
   return out;
 }
 
+// --- motions -----------------------------------------------------------------------------
+
+namespace {
+
+constexpr double kTooClose = 1e-9;  // certified mode: closer than this to contact is a collision
+
+// The turn from a to b the shorter way, in (-pi, pi].
+double turn_between(double a, double b) {
+  double d = std::remainder(b - a, 2 * M_PI);
+  if (d <= -M_PI) d += 2 * M_PI;
+  return d;
+}
+
+Pose2 between(const Pose2& a, const Pose2& b, double s) {
+  return {a.position + (b.position - a.position) * s, a.theta + turn_between(a.theta, b.theta) * s};
+}
+
+ChainPose between(const ChainPose& a, const ChainPose& b, double s) {
+  ChainPose out{between(a.base, b.base, s), a.joints};
+  for (std::size_t i = 0; i < out.joints.size(); ++i) out.joints[i] += turn_between(a.joints[i], b.joints[i]) * s;
+  return out;
+}
+
+// Walks a motion: `bad(s)` answers whether the state at s collides (and what it hits);
+// `free_step(s)` (certified) gives how far s may advance with no collision possible, or a
+// negative value when the state is too close to contact. Discrete: `steps` equal steps.
+template <class Bad, class FreeStep>
+MotionResult walk(MotionCheck mode, std::size_t steps, Bad bad, FreeStep free_step) {
+  MotionResult r;
+  if (mode == MotionCheck::discrete) {
+    for (std::size_t i = 0; i <= steps; ++i) {
+      const double s = static_cast<double>(i) / static_cast<double>(steps);
+      ++r.checks;
+      if (CollisionHit h = bad(s); h.colliding) {
+        r.valid = false;
+        r.last_valid = i == 0 ? 0.0 : static_cast<double>(i - 1) / static_cast<double>(steps);
+        r.hit = h;
+        return r;
+      }
+    }
+    return r;
+  }
+  double s = 0;
+  for (;;) {
+    ++r.checks;
+    CollisionHit h;
+    const double step = free_step(s, h);
+    if (step < 0) {
+      r.valid = false;
+      r.last_valid = s;
+      r.hit = h;
+      return r;
+    }
+    if (s >= 1) return r;
+    s = std::min(1.0, s + step);
+  }
+}
+
+}  // namespace
+
+MotionResult CollisionWorld::motion_valid(const CollisionRobot& robot, const Pose2& a, const Pose2& b, MotionCheck mode,
+                                          double resolution) const {
+  require_rigid(robot);
+  if (!(resolution > 0) || !std::isfinite(resolution)) throw InvalidArgument("the motion resolution must be positive");
+  const double moved = (b.position - a.position).norm(), turned = std::fabs(turn_between(a.theta, b.theta));
+  const std::size_t steps = std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil((moved + 0.5 * turned) / resolution)));
+  // How far any robot point moves as s goes from 0 to 1.
+  const double sweep = moved + robot.radius() * turned;
+  return walk(
+      mode, steps, [&](double s) { return collides(robot, between(a, b, s)); },
+      [&](double s, CollisionHit& hit) {
+        const Clearance c = clearance(robot, between(a, b, s));
+        if (c.distance <= kTooClose) {
+          hit = {true, c.obstacle, c.what.empty() ? "too close to contact" : c.what};
+          return -1.0;
+        }
+        return sweep > 0 ? c.distance / sweep : 2.0;
+      });
+}
+
+MotionResult CollisionWorld::motion_valid(const CollisionRobot& robot, const ChainPose& a, const ChainPose& b,
+                                          MotionCheck mode, double resolution) const {
+  if (!(resolution > 0) || !std::isfinite(resolution)) throw InvalidArgument("the motion resolution must be positive");
+  link_transforms(robot, a);  // checks both poses
+  link_transforms(robot, b);
+  const std::vector<ChainLink>& links = robot.links();
+  const double moved = (b.base.position - a.base.position).norm();
+  const double base_turn = std::fabs(turn_between(a.base.theta, b.base.theta));
+  std::vector<double> turns;
+  double distance = moved + 0.5 * base_turn;
+  for (std::size_t i = 0; i < links.size(); ++i) {
+    turns.push_back(std::fabs(turn_between(a.joints[i], b.joints[i])));
+    distance += turns.back();
+  }
+  // sweep: the largest motion of any point of any link as s goes from 0 to 1. A point of link i
+  // lies within (L_k + … + L_i + w_i / 2) of joint k, and within the same with k = 0 of the base.
+  double sweep = 0;
+  for (std::size_t i = 0; i < links.size(); ++i) {
+    double reach = links[i].width / 2, bound = moved;
+    for (std::size_t k = i + 1; k-- > 0;) {
+      reach += links[k].length;
+      bound += turns[k] * reach;
+    }
+    bound += base_turn * reach;
+    sweep = std::max(sweep, bound);
+  }
+  const std::size_t steps = std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(distance / resolution)));
+  return walk(
+      mode, steps, [&](double s) { return collides(robot, between(a, b, s)); },
+      [&](double s, CollisionHit& hit) {
+        const ChainPose at = between(a, b, s);
+        const Clearance c = clearance(robot, at);
+        if (c.distance <= kTooClose) {
+          hit = c.distance > 0 ? CollisionHit{true, c.obstacle, c.what} : collides(robot, at);
+          if (!hit.colliding) hit = {true, c.obstacle, c.what};
+          return -1.0;
+        }
+        // Non-adjacent links: two of them approach each other at most twice as fast as one moves.
+        const std::vector<fcl::Transform3<double>> where = link_transforms(robot, at);
+        double self = std::numeric_limits<double>::infinity();
+        fcl::DistanceRequest<double> request;
+        request.gjk_solver_type = fcl::GST_INDEP;
+        request.distance_tolerance = 1e-12;
+        for (std::size_t i = 0; i < links.size(); ++i) {
+          for (std::size_t j = i + 2; j < links.size(); ++j) {
+            const Object oi(robot.impl().pieces[i], where[i]), oj(robot.impl().pieces[j], where[j]);
+            fcl::DistanceResult<double> result;
+            fcl::distance(&oi, &oj, request, result);
+            self = std::min(self, std::max(0.0, result.min_distance));
+          }
+        }
+        if (self <= kTooClose) {
+          hit = {true, std::nullopt, "links (self-collision)"};
+          return -1.0;
+        }
+        const double step = std::min(c.distance / sweep, self / (2 * sweep));
+        return sweep > 0 ? step : 2.0;
+      });
+}
+
 }  // namespace cspace
