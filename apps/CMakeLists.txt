@@ -23,12 +23,16 @@ add_executable(cspace-bug cspace-bug/main.cpp)
 target_link_libraries(cspace-bug PRIVATE cspace::cspace CLI11::CLI11 nlohmann_json::nlohmann_json)
 cspace_set_warnings(cspace-bug)
 
+add_executable(cspace-check cspace-check/main.cpp)
+target_link_libraries(cspace-check PRIVATE cspace::cspace CLI11::CLI11 nlohmann_json::nlohmann_json)
+cspace_set_warnings(cspace-check)
+
 # Installed apps find the installed library through a run path relative to themselves
 # (bin/../lib), so they start from any prefix without LD_LIBRARY_PATH.
-set(CSPACE_APPS cspace-convert cspace-overlap visgraph cspace-grid cspace-bug)
+set(CSPACE_APPS cspace-convert cspace-overlap visgraph cspace-grid cspace-bug cspace-check)
 file(RELATIVE_PATH cspace_bin_to_lib "/prefix/${CMAKE_INSTALL_BINDIR}" "/prefix/${CMAKE_INSTALL_LIBDIR}")
 set_target_properties(${CSPACE_APPS} PROPERTIES INSTALL_RPATH "$ORIGIN/${cspace_bin_to_lib}")
 # `cmake --build build --target cspace_apps`: the library and every app, built in parallel
 # (what scripts/demo needs).
 add_custom_target(cspace_apps DEPENDS ${CSPACE_APPS})
-install(TARGETS cspace-convert cspace-overlap visgraph cspace-grid cspace-bug RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS ${CSPACE_APPS} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
