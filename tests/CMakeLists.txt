@@ -48,6 +48,7 @@ add_executable(cspace_internal_tests
   internal/test_visibility_oracle.cpp
 )
 target_link_libraries(cspace_internal_tests PRIVATE cspace_objects GTest::gtest_main)
+target_include_directories(cspace_internal_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 cspace_set_warnings(cspace_internal_tests)
 gtest_discover_tests(cspace_internal_tests DISCOVERY_TIMEOUT 60 TEST_PREFIX internal.)
 

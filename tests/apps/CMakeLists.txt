@@ -381,3 +381,23 @@ add_test(NAME app.review.wkt_digits
 set_tests_properties(app.review.wkt_digits PROPERTIES DEPENDS app.review.wkt_shortest)
 add_test(NAME app.review.help_defaults_clean
   COMMAND sh -c "! $<TARGET_FILE:visgraph> --help | grep -F '=[]' && ! $<TARGET_FILE:cspace-overlap> --help | grep -F 'thetas INT:in [1 - 3600]=0'")
+
+# cspace-check: FCL verdicts, clearance, many poses, slices.
+set(CHECKAPP $<TARGET_FILE:cspace-check>)
+cspace_app_test(check.help --exit 0 --stdout "Usage" --stdout "--slice" -- ${CHECKAPP} --help)
+cspace_app_test(check.free --exit 0 --stdout "free" --stdout "clearance: 0.5 (nearest: bounds)"
+  -- ${CHECKAPP} ${DATA}/env1.scene --robot-rect 1 0.5)
+cspace_app_test(check.colliding_json --exit 0 --stdout "\"colliding\": true" --stdout "\"hit\": \"A\"" --stdout "\"clearance\": 0.0"
+  -- ${CHECKAPP} ${DATA}/env1.scene --robot-rect 1 0.5 --pose 3.2 5 0 --json)
+cspace_app_test(check.turned --exit 0 --stdout "at 30 degrees" --stdout "free" --xml robot.svg
+  -- ${CHECKAPP} ${DATA}/env1.scene --robot ${DATA}/robots/box.scene --pose 5 5 30 --svg robot.svg)
+cspace_app_test(check.slice --exit 0 --xml slice.svg
+  -- ${CHECKAPP} ${DATA}/env1.scene --robot ${DATA}/robots/box.scene --pose 5 5 30 --svg slice.svg --slice --slice-cells 40)
+cspace_app_test(check.poses --exit 0 --stdout "free\ncolliding A\ncolliding bounds" --stderr "3 poses in"
+  -- ${CHECKAPP} ${DATA}/env1.scene --robot-rect 1 0.5 --poses ${TDATA}/env1-poses.txt)
+cspace_app_test(check.bad_poses --exit 1 --empty-stdout --stderr "poses-not-a-number.txt:1:3: error: 'x' is not a number"
+  -- ${CHECKAPP} ${DATA}/env1.scene --robot-rect 1 0.5 --poses ${TDATA}/poses-not-a-number.txt)
+cspace_app_test(check.needs_robot --exit 2 --empty-stdout --stderr "cspace-check needs a robot with an outline"
+  -- ${CHECKAPP} ${DATA}/env1.scene)
+cspace_app_test(check.slice_needs_svg --exit 2 --empty-stdout --stderr "--slice draws a picture"
+  -- ${CHECKAPP} ${DATA}/env1.scene --robot-rect 1 1 --slice)

@@ -8,6 +8,7 @@
 #include <cspace/scene_io.hpp>
 
 #include "detail/cgal.hpp"
+#include "trials.hpp"
 
 #include <gtest/gtest.h>
 
@@ -152,14 +153,14 @@ Scene oracle_scene() {
 
 TEST(CollisionOracle, BoxRobotAgreesWithExactGeometry) {
   const std::vector<Point2> body{{-0.5, -0.25}, {0.5, -0.25}, {0.5, 0.25}, {-0.5, 0.25}};
-  compare("box", oracle_scene(), CollisionRobot::box(1, 0.5), body, 10000, 7);
+  compare("box", oracle_scene(), CollisionRobot::box(1, 0.5), body, test::trials(10000), 7);
 }
 
 TEST(CollisionOracle, NonConvexRobotAgreesWithExactGeometry) {
   const Scene r = parse_scene("robot L 0 0 0.8 0 0.8 0.2 0.2 0.2 0.2 0.6 0 0.6\n");
   std::vector<Point2> body;
   for (const ExactPoint2& v : r.robot->shape.vertices) body.push_back(v.approx());
-  compare("L-shaped", oracle_scene(), CollisionRobot::rigid(*r.robot), body, 10000, 11);
+  compare("L-shaped", oracle_scene(), CollisionRobot::rigid(*r.robot), body, test::trials(10000), 11);
 }
 
 }  // namespace

@@ -43,7 +43,7 @@ endif()
 
 # The installed apps start (their run path finds the installed libcspace, not the build tree's).
 set(ENV{LD_LIBRARY_PATH} "")
-foreach(app cspace-convert cspace-overlap visgraph cspace-grid cspace-bug)
+foreach(app cspace-convert cspace-overlap visgraph cspace-grid cspace-bug cspace-check)
   if(NOT EXISTS "${prefix}/bin/${app}")
     message(FATAL_ERROR "install is missing bin/${app}")
   endif()
