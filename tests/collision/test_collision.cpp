@@ -170,6 +170,37 @@ TEST(Collision, CertifiedAndDiscreteAgreeOnTheWriteUpsWorlds) {
   }
 }
 
+TEST(Collision, ScenesCarryChainsAndTheyRoundTrip) {
+  const std::string text =
+      "bounds 0 0 10 10\nrect A 3 3 1 4\n"
+      "chain arm 1 1 90\nlink 0.5 0\nlink 0.5 0.1\nlink 0.25 0\n"
+      "chain-start 0 -45 10.5\nchain-goal -90 0 0\n";
+  const Scene s = parse_scene(text, "arm.scene");
+  ASSERT_TRUE(s.chain.has_value());
+  EXPECT_EQ(s.chain->name, "arm");
+  EXPECT_EQ(s.chain->lengths.size(), 3u);
+  EXPECT_EQ(s.chain->widths[1], Decimal::parse("0.1"));
+  EXPECT_EQ(s.chain->start_degrees[2], Decimal::parse("10.5"));
+  EXPECT_EQ(parse_scene(format_scene(s)), s);
+  EXPECT_NO_THROW(validate(s));
+  auto error = [](const std::string& t) {
+    try {
+      parse_scene(t, "c.scene");
+    } catch (const ParseError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(error("chain arm 0 0 0\n"), "c.scene:1:1: error: chain 'arm' has no 'link' statements");
+  EXPECT_EQ(error("chain arm 0 0 0\nlink 1 -0.5\n"), "c.scene:2:8: error: link width must not be negative, got -0.5");
+  EXPECT_EQ(error("chain arm 0 0 0\nlink 0 0\n"), "c.scene:2:6: error: link length must be positive, got 0");
+  EXPECT_EQ(error("link 1 0\n"), "c.scene:1:1: error: 'link' before any 'chain' statement");
+  EXPECT_EQ(error("chain arm 0 0 0\nlink 1 0\nlink 1 0\nchain-start 0\n"),
+            "c.scene:4:1: error: chain 'arm' has 2 links but chain-start gives 1 angles");
+  EXPECT_EQ(error("chain arm 0 0 0\nlink 1 nan\n"), "c.scene:2:8: error: 'nan' is not a finite number");
+  EXPECT_EQ(error("chain arm 0 0\n"), "c.scene:1:1: error: 'chain' takes 4 arguments (chain NAME x y theta_degrees), got 3");
+}
+
 TEST(Collision, BadChainsAndPosesAreRefused) {
   EXPECT_THROW(CollisionRobot::chain({}), InvalidArgument);
   EXPECT_THROW(CollisionRobot::chain({{1, -0.1}}), InvalidArgument);

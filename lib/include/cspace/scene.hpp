@@ -67,6 +67,25 @@ struct Placement {
   friend bool operator!=(const Placement& a, const Placement& b) { return !(a == b); }
 };
 
+/// A planar kinematic chain as a scene file gives it (`chain`, `link`, `chain-start`,
+/// `chain-goal` statements; see docs/file-formats.md): its base pose, its links, and the joint
+/// angles it starts and ends at. Numbers are exact as written; angles in degrees.
+struct SceneChain {
+  std::string name;                 ///< the chain's name
+  ExactPoint2 base;                 ///< base position
+  Decimal base_theta_degrees;       ///< base heading, degrees counter-clockwise
+  std::vector<Decimal> lengths;     ///< link lengths (> 0), base first
+  std::vector<Decimal> widths;      ///< link widths (>= 0; 0 is a segment)
+  std::vector<Decimal> start_degrees;  ///< start joint angles, one per link (empty: none given)
+  std::vector<Decimal> goal_degrees;   ///< goal joint angles, one per link (empty: none given)
+  friend bool operator==(const SceneChain& a, const SceneChain& b) {
+    return a.name == b.name && a.base == b.base && a.base_theta_degrees == b.base_theta_degrees &&
+           a.lengths == b.lengths && a.widths == b.widths && a.start_degrees == b.start_degrees &&
+           a.goal_degrees == b.goal_degrees;
+  }
+  friend bool operator!=(const SceneChain& a, const SceneChain& b) { return !(a == b); }
+};
+
 /// Everything a planning problem is made of. The free workspace is the part of `bounds` (when
 /// given) and of the union of `enclosures` (when any are given) outside every obstacle;
 /// obstacles are closed sets, so their boundaries are not free, but paths may touch them.
@@ -77,13 +96,14 @@ struct Scene {
   std::optional<Robot> robot;       ///< the robot, if the scene names one
   std::optional<Placement> start;   ///< start placement
   std::optional<Placement> goal;    ///< goal placement
+  std::optional<SceneChain> chain;  ///< a kinematic chain, if the scene carries one
 
   /// The obstacle called `name`, or nullptr.
   CSPACE_EXPORT const Obstacle* find_obstacle(std::string_view name) const;
 
   friend bool operator==(const Scene& a, const Scene& b) {
     return a.bounds == b.bounds && a.enclosures == b.enclosures && a.obstacles == b.obstacles &&
-           a.robot == b.robot && a.start == b.start && a.goal == b.goal;
+           a.robot == b.robot && a.start == b.start && a.goal == b.goal && a.chain == b.chain;
   }
   friend bool operator!=(const Scene& a, const Scene& b) { return !(a == b); }
 };

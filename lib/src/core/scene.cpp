@@ -99,6 +99,24 @@ void validate(const Scene& scene) {
     check_coordinate_range((*placement)->position.y);
     if (auto message = detail::placement_error(scene, **placement, what)) throw InvalidArgument(*message);
   }
+  if (scene.chain) {
+    const SceneChain& c = *scene.chain;
+    check_name(c.name, "chain");
+    check_coordinate_range(c.base.x);
+    check_coordinate_range(c.base.y);
+    if (c.lengths.empty()) throw InvalidArgument("chain '" + c.name + "' has no links");
+    if (c.widths.size() != c.lengths.size()) throw InvalidArgument("chain '" + c.name + "': one width per link");
+    for (std::size_t i = 0; i < c.lengths.size(); ++i) {
+      if (c.lengths[i].sign() <= 0) throw InvalidArgument("chain link " + std::to_string(i + 1) + ": the length must be positive");
+      if (c.widths[i].sign() < 0) throw InvalidArgument("chain link " + std::to_string(i + 1) + ": the width must not be negative");
+    }
+    for (const auto* angles : {&c.start_degrees, &c.goal_degrees}) {
+      if (!angles->empty() && angles->size() != c.lengths.size()) {
+        throw InvalidArgument("chain '" + c.name + "' has " + std::to_string(c.lengths.size()) + " links but " +
+                              std::to_string(angles->size()) + " joint angles");
+      }
+    }
+  }
 }
 
 Scene detail::with_workspace(const Scene& scene) {

@@ -17,7 +17,7 @@ using detail::Token;
 using detail::TokenLine;
 
 constexpr const char* kStatements =
-    "bounds, obstacle, rect, hole, enclosure, robot, start or goal";
+    "bounds, obstacle, rect, hole, enclosure, robot, start, goal, chain, link, chain-start or chain-goal";
 
 class SceneParser {
  public:
@@ -34,12 +34,17 @@ class SceneParser {
     if (keyword == "robot") return robot();
     if (keyword == "start") return placement(scene_.start, start_);
     if (keyword == "goal") return placement(scene_.goal, goal_);
+    if (keyword == "chain") return chain();
+    if (keyword == "link") return link();
+    if (keyword == "chain-start") return joints(chain_start_, true);
+    if (keyword == "chain-goal") return joints(chain_goal_, false);
     fail(line.tokens[0], "unknown statement " + detail::quoted(keyword) + "; expected " + kStatements);
   }
 
   Scene finish(std::size_t last_line) {
     if (statements_ == 0) throw ParseError(path_, last_line, 1, "file has no statements");
     check_holes();
+    check_chain();
     // Placements are checked once every obstacle is known, wherever the statements stand.
     if (scene_.start && options_.check_start) {
       detail::check_placement_at(path_, start_.line, start_.token, scene_, *scene_.start, "start");
@@ -227,6 +232,54 @@ class SceneParser {
     scene_.robot = std::move(r);
   }
 
+  // chain NAME X Y THETA: the base pose of the scene's one chain.
+  void chain() {
+    std::string name = name_at(1, "chain NAME x y theta_degrees");
+    check_name(line_->tokens[1], "chain");
+    expect_arguments(4, "chain NAME x y theta_degrees");
+    once(chain_);
+    SceneChain c;
+    c.name = std::move(name);
+    c.base = {number(2), number(3)};
+    c.base_theta_degrees = number(4);
+    scene_.chain = std::move(c);
+  }
+
+  // link LENGTH WIDTH: the next link of the chain.
+  void link() {
+    expect_arguments(2, "link length width");
+    if (!scene_.chain) fail(keyword(), "'link' before any 'chain' statement");
+    const Decimal length = number(1), width = number(2);
+    if (length.sign() <= 0) fail(line_->tokens[1], "link length must be positive, got " + length.to_string());
+    if (width.sign() < 0) fail(line_->tokens[2], "link width must not be negative, got " + width.to_string());
+    scene_.chain->lengths.push_back(length);
+    scene_.chain->widths.push_back(width);
+    ++statements_;
+  }
+
+  // chain-start A1 ... AN / chain-goal A1 ... AN: joint angles in degrees, one per link (the
+  // count is checked once every link is known).
+  void joints(Seen& seen, bool start) {
+    if (!scene_.chain) fail(keyword(), detail::quoted(keyword().text) + " before any 'chain' statement");
+    if (arguments() == 0) fail(keyword(), detail::quoted(keyword().text) + " needs one angle per link (degrees)");
+    once(seen);
+    std::vector<Decimal>& target = start ? scene_.chain->start_degrees : scene_.chain->goal_degrees;
+    for (std::size_t i = 1; i <= arguments(); ++i) target.push_back(number(i));
+  }
+
+  void check_chain() const {
+    if (!scene_.chain) return;
+    const SceneChain& c = *scene_.chain;
+    if (c.lengths.empty()) fail_at(path_, chain_.line, chain_.token, "chain " + detail::quoted(c.name) + " has no 'link' statements");
+    for (const auto& [seen, angles] : {std::pair{&chain_start_, &c.start_degrees}, std::pair{&chain_goal_, &c.goal_degrees}}) {
+      if (seen->line != 0 && angles->size() != c.lengths.size()) {
+        fail_at(path_, seen->line, seen->token,
+                "chain " + detail::quoted(c.name) + " has " + std::to_string(c.lengths.size()) + " links but " +
+                    std::string(seen->token.text) + " gives " + std::to_string(angles->size()) + " angles");
+      }
+    }
+  }
+
   void placement(std::optional<Placement>& target, Seen& seen) {
     const std::string usage = std::string(keyword().text) + " x y [theta_degrees]";
     if (arguments() != 2 && arguments() != 3) {
@@ -244,7 +297,7 @@ class SceneParser {
   const TokenLine* line_ = nullptr;
   Scene scene_;
   std::size_t statements_ = 0;
-  Seen bounds_, robot_, start_, goal_;
+  Seen bounds_, robot_, start_, goal_, chain_, chain_start_, chain_goal_;
   struct HoleLine {
     std::size_t line;
     std::vector<Token> tokens;  // of its vertices

@@ -69,6 +69,17 @@ std::string format_scene(const Scene& scene) {
   }
   if (scene.start) put_placement(out, "start", *scene.start);
   if (scene.goal) put_placement(out, "goal", *scene.goal);
+  if (scene.chain) {
+    const SceneChain& c = *scene.chain;
+    out << "chain " << c.name << ' ' << c.base.x << ' ' << c.base.y << ' ' << c.base_theta_degrees << '\n';
+    for (std::size_t i = 0; i < c.lengths.size(); ++i) out << "link " << c.lengths[i] << ' ' << c.widths[i] << '\n';
+    for (const auto& [keyword, angles] : {std::pair{"chain-start", &c.start_degrees}, std::pair{"chain-goal", &c.goal_degrees}}) {
+      if (angles->empty()) continue;
+      out << keyword;
+      for (const Decimal& a : *angles) out << ' ' << a;
+      out << '\n';
+    }
+  }
   return out.str();
 }
 
