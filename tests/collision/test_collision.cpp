@@ -201,6 +201,37 @@ TEST(Collision, ScenesCarryChainsAndTheyRoundTrip) {
   EXPECT_EQ(error("chain arm 0 0\n"), "c.scene:1:1: error: 'chain' takes 4 arguments (chain NAME x y theta_degrees), got 3");
 }
 
+// The chain of a scene file, and its start or goal as a pose.
+CollisionRobot chain_of(const SceneChain& c) {
+  std::vector<ChainLink> links;
+  for (std::size_t i = 0; i < c.lengths.size(); ++i) links.push_back({c.lengths[i].to_double(), c.widths[i].to_double()});
+  return CollisionRobot::chain(links);
+}
+ChainPose pose_of(const SceneChain& c, const std::vector<Decimal>& degrees) {
+  ChainPose p{{c.base.approx(), c.base_theta_degrees.to_double() * M_PI / 180}, {}};
+  for (const Decimal& d : degrees) p.joints.push_back(d.to_double() * M_PI / 180);
+  return p;
+}
+
+TEST(Collision, TheHornWorldsStartAndGoalAreFreeAndTheChannelIsTight) {
+  for (int n : {10, 20}) {
+    const Scene s = read_scene_file(std::string(CSPACE_DATA_DIR) + "/chain-horn-" + std::to_string(n) + ".scene");
+    ASSERT_TRUE(s.chain.has_value());
+    EXPECT_EQ(s.chain->lengths.size(), static_cast<std::size_t>(n));
+    EXPECT_EQ(s.obstacles.size(), static_cast<std::size_t>(2 * (n - 1)));
+    const CollisionWorld world(s);
+    const CollisionRobot chain = chain_of(*s.chain);
+    EXPECT_FALSE(world.collides(chain, pose_of(*s.chain, s.chain->start_degrees)).colliding) << n;
+    EXPECT_FALSE(world.collides(chain, pose_of(*s.chain, s.chain->goal_degrees)).colliding) << n;
+    // Straight out to the right, the chain runs into the outer (lower) wall.
+    ChainPose right = pose_of(*s.chain, s.chain->goal_degrees);
+    right.joints[0] = 0;
+    const CollisionHit hit = world.collides(chain, right);
+    EXPECT_TRUE(hit.colliding) << n;
+    EXPECT_EQ(hit.what.rfind("lower", 0), 0u) << hit.what;
+  }
+}
+
 TEST(Collision, BadChainsAndPosesAreRefused) {
   EXPECT_THROW(CollisionRobot::chain({}), InvalidArgument);
   EXPECT_THROW(CollisionRobot::chain({{1, -0.1}}), InvalidArgument);
