@@ -20,3 +20,8 @@ cspace_set_warnings(bench_grid)
 add_executable(bench_validate bench_validate.cpp)
 target_link_libraries(bench_validate PRIVATE cspace::cspace benchmark::benchmark)
 cspace_set_warnings(bench_validate)
+
+add_executable(bench_collision bench_collision.cpp)
+target_link_libraries(bench_collision PRIVATE cspace::cspace benchmark::benchmark)
+target_compile_definitions(bench_collision PRIVATE CSPACE_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+cspace_set_warnings(bench_collision)
