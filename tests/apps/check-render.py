@@ -45,7 +45,8 @@ def main():
         rsvg_png, chrome_png = base + ".rsvg.png", base + ".chromium.png"
         subprocess.run(["rsvg-convert", "--width", str(width), "--height", str(height), "-o", rsvg_png, svg],
                        check=True)
-        subprocess.run(["chromium", "--headless", "--no-sandbox", "--disable-gpu", "--hide-scrollbars",
+        subprocess.run(["chromium", "--headless", "--no-sandbox", "--disable-gpu", "--disable-dev-shm-usage",
+                        "--no-first-run", "--hide-scrollbars", "--user-data-dir=" + os.path.join(work, "chromium-profile"),
                         "--force-device-scale-factor=1", f"--window-size={width},{height}",
                         f"--screenshot={chrome_png}", "file://" + os.path.abspath(svg)],
                        check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, timeout=120)
