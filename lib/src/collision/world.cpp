@@ -259,6 +259,19 @@ struct CollisionWorld::Impl {
   const Tag& tag_of(const Object* o) const {
     return tags[reinterpret_cast<std::size_t>(o->getUserData()) - 1];
   }
+
+  // What every query asks of one placed robot part (a convex piece, a chain link), shared by
+  // rigid robots and chains:
+  // a wall hit by the robot point p (outside or on the bounds, beyond the enclosures' walls),
+  // which the walls themselves may be too thin to report;
+  std::optional<CollisionHit> wall_hit(const Point2& p) const;
+  // the obstacle or wall the part overlaps or touches, if any;
+  std::optional<CollisionHit> obstacle_hit(Object& part) const;
+  // `out` lowered to the part's distance to the nearest obstacle or wall, when nearer.
+  void lower_to_nearest(Object& part, Clearance& out) const;
+  // A chain's placed links against the walls, the obstacles and each other; its clearance.
+  CollisionHit chain_hit(const CollisionRobot& robot, std::vector<Object>& parts) const;
+  Clearance chain_clearance(const CollisionRobot& robot, std::vector<Object>& parts) const;
 };
 
 CollisionWorld::CollisionWorld(const Scene& scene) : impl_(std::make_unique<Impl>()) {
@@ -373,35 +386,61 @@ void require_rigid(const CollisionRobot& robot) {
 
 }  // namespace
 
+namespace {
+
+bool strictly_inside(const Point2& p, const Box2& b) {
+  return (p.array() > b.min.array()).all() && (p.array() < b.max.array()).all();
+}
+
+}  // namespace
+
+std::optional<CollisionHit> CollisionWorld::Impl::wall_hit(const Point2& p) const {
+  if (bounds && !strictly_inside(p, *bounds)) return CollisionHit{true, std::nullopt, "bounds"};
+  if (enclosed && !strictly_inside(p, *enclosed)) return CollisionHit{true, std::nullopt, "enclosure"};
+  return std::nullopt;
+}
+
+std::optional<CollisionHit> CollisionWorld::Impl::obstacle_hit(Object& part) const {
+  CollideData data;
+  data.robot_piece = &part;
+  manager.collide(&part, &data, collide_callback);
+  if (!data.hit) return std::nullopt;
+  const Tag& tag = tag_of(data.hit);
+  return CollisionHit{true, tag.obstacle, tag.what};
+}
+
+void CollisionWorld::Impl::lower_to_nearest(Object& part, Clearance& out) const {
+  DistanceData data;
+  data.request.gjk_solver_type = fcl::GST_INDEP;  // libccd's box-box distance is wrong (FCL issue 508)
+  data.request.distance_tolerance = 1e-12;
+  data.robot_piece = &part;
+  manager.distance(&part, &data, distance_callback);
+  if (data.nearest && data.best < out.distance) {
+    const Tag& tag = tag_of(data.nearest);
+    out = {data.best, tag.obstacle, tag.what};
+  }
+}
+
+namespace {
+
+Clearance unbounded() { return {std::numeric_limits<double>::infinity(), std::nullopt, {}}; }
+
+}  // namespace
+
 CollisionHit CollisionWorld::collides(const CollisionRobot& robot, const Pose2& pose) const {
   require_rigid(robot);
-  // Beyond the bounds (or the enclosures' walls) the walls may be too thin to meet the robot:
-  // any robot vertex outside the bounds, or on them, is a collision with them.
   if (impl_->bounds || impl_->enclosed) {
     const Eigen::Rotation2Dd turn(pose.theta);
     for (const auto& ring : robot.impl().rings) {
       for (const Point2& v : ring) {
-        const Point2 p = turn * v + pose.position;
-        if (impl_->bounds && !((p.array() > impl_->bounds->min.array()).all() && (p.array() < impl_->bounds->max.array()).all())) {
-          return {true, std::nullopt, "bounds"};
-        }
-        if (impl_->enclosed && !((p.array() > impl_->enclosed->min.array()).all() && (p.array() < impl_->enclosed->max.array()).all())) {
-          return {true, std::nullopt, "enclosure"};
-        }
+        if (auto hit = impl_->wall_hit(turn * v + pose.position)) return *hit;
       }
     }
   }
   const fcl::Transform3<double> where = transform_of(pose);
   for (const auto& piece : robot.impl().pieces) {
     Object object(piece, where);
-    object.computeAABB();
-    CollideData data;
-    data.robot_piece = &object;
-    impl_->manager.collide(&object, &data, collide_callback);
-    if (data.hit) {
-      const Tag& tag = impl_->tag_of(data.hit);
-      return {true, tag.obstacle, tag.what};
-    }
+    if (auto hit = impl_->obstacle_hit(object)) return *hit;
   }
   return {};
 }
@@ -414,22 +453,12 @@ std::vector<bool> CollisionWorld::collides(const CollisionRobot& robot, const st
 }
 
 Clearance CollisionWorld::clearance(const CollisionRobot& robot, const Pose2& pose) const {
-  require_rigid(robot);
   if (const CollisionHit hit = collides(robot, pose); hit.colliding) return {0.0, hit.obstacle, hit.what};
   const fcl::Transform3<double> where = transform_of(pose);
-  Clearance out{std::numeric_limits<double>::infinity(), std::nullopt, {}};
+  Clearance out = unbounded();
   for (const auto& piece : robot.impl().pieces) {
     Object object(piece, where);
-    object.computeAABB();
-    DistanceData data;
-    data.request.gjk_solver_type = fcl::GST_INDEP;  // libccd's box-box distance is wrong (FCL issue 508)
-    data.request.distance_tolerance = 1e-12;
-    data.robot_piece = &object;
-    impl_->manager.distance(&object, &data, distance_callback);
-    if (data.nearest && data.best < out.distance) {
-      const Tag& tag = impl_->tag_of(data.nearest);
-      out = {data.best, tag.obstacle, tag.what};
-    }
+    impl_->lower_to_nearest(object, out);
   }
   return out;
 }
@@ -460,49 +489,56 @@ std::vector<fcl::Transform3<double>> link_transforms(const CollisionRobot& robot
   return out;
 }
 
+// The chain's links as FCL objects at a pose (checked), made once per pose for every query.
+std::vector<Object> placed_links(const CollisionRobot& robot, const ChainPose& pose) {
+  const std::vector<fcl::Transform3<double>> where = link_transforms(robot, pose);
+  std::vector<Object> links;
+  links.reserve(where.size());
+  for (std::size_t i = 0; i < where.size(); ++i) links.emplace_back(robot.impl().pieces[i], where[i]);
+  return links;
+}
+
+// The least distance between links that do not share a joint (0 when two meet).
+double self_distance(const std::vector<Object>& links) {
+  fcl::DistanceRequest<double> request;
+  request.gjk_solver_type = fcl::GST_INDEP;
+  request.distance_tolerance = 1e-12;
+  double least = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < links.size(); ++i) {
+    for (std::size_t j = i + 2; j < links.size(); ++j) {
+      fcl::DistanceResult<double> result;
+      fcl::distance(&links[i], &links[j], request, result);
+      least = std::min(least, std::max(0.0, result.min_distance));
+    }
+  }
+  return least;
+}
+
 }  // namespace
 
-CollisionHit CollisionWorld::collides(const CollisionRobot& robot, const ChainPose& pose) const {
-  const std::vector<fcl::Transform3<double>> where = link_transforms(robot, pose);
+CollisionHit CollisionWorld::Impl::chain_hit(const CollisionRobot& robot, std::vector<Object>& parts) const {
   const std::vector<ChainLink>& links = robot.links();
-  const auto& pieces = robot.impl().pieces;
   // The walls first (every link corner strictly inside the bounds), then the obstacles, then
   // the links against each other.
-  if (impl_->bounds || impl_->enclosed) {
+  if (bounds || enclosed) {
     for (std::size_t i = 0; i < links.size(); ++i) {
       const double hl = links[i].length / 2, hw = links[i].width / 2;
       for (const auto& [u, v] : {std::pair{hl, hw}, std::pair{hl, -hw}, std::pair{-hl, hw}, std::pair{-hl, -hw}}) {
-        const fcl::Vector3<double> c = where[i] * fcl::Vector3<double>(u, v, 0);
-        const Point2 p(c.x(), c.y());
-        if (impl_->bounds && !((p.array() > impl_->bounds->min.array()).all() && (p.array() < impl_->bounds->max.array()).all())) {
-          return {true, std::nullopt, "bounds"};
-        }
-        if (impl_->enclosed && !((p.array() > impl_->enclosed->min.array()).all() && (p.array() < impl_->enclosed->max.array()).all())) {
-          return {true, std::nullopt, "enclosure"};
-        }
+        const fcl::Vector3<double> c = parts[i].getTransform() * fcl::Vector3<double>(u, v, 0);
+        if (auto hit = wall_hit({c.x(), c.y()})) return *hit;
       }
     }
   }
-  std::vector<Object> objects;
-  objects.reserve(links.size());
-  for (std::size_t i = 0; i < links.size(); ++i) {
-    objects.emplace_back(pieces[i], where[i]);
-    Object& object = objects.back();
-    CollideData data;
-    data.robot_piece = &object;
-    impl_->manager.collide(&object, &data, collide_callback);
-    if (data.hit) {
-      const Tag& tag = impl_->tag_of(data.hit);
-      return {true, tag.obstacle, tag.what};
-    }
+  for (Object& part : parts) {
+    if (auto hit = obstacle_hit(part)) return *hit;
   }
   // Self-collision between links that do not share a joint.
   const fcl::CollisionRequest<double> request;
-  for (std::size_t i = 0; i < objects.size(); ++i) {
-    for (std::size_t j = i + 2; j < objects.size(); ++j) {
-      if (!objects[i].getAABB().overlap(objects[j].getAABB())) continue;
+  for (std::size_t i = 0; i < parts.size(); ++i) {
+    for (std::size_t j = i + 2; j < parts.size(); ++j) {
+      if (!parts[i].getAABB().overlap(parts[j].getAABB())) continue;
       fcl::CollisionResult<double> result;
-      fcl::collide(&objects[i], &objects[j], request, result);
+      fcl::collide(&parts[i], &parts[j], request, result);
       if (result.isCollision()) {
         return {true, std::nullopt, "links " + std::to_string(i + 1) + " and " + std::to_string(j + 1)};
       }
@@ -511,23 +547,21 @@ CollisionHit CollisionWorld::collides(const CollisionRobot& robot, const ChainPo
   return {};
 }
 
-Clearance CollisionWorld::clearance(const CollisionRobot& robot, const ChainPose& pose) const {
-  if (const CollisionHit hit = collides(robot, pose); hit.colliding) return {0.0, hit.obstacle, hit.what};
-  const std::vector<fcl::Transform3<double>> where = link_transforms(robot, pose);
-  Clearance out{std::numeric_limits<double>::infinity(), std::nullopt, {}};
-  for (std::size_t i = 0; i < where.size(); ++i) {
-    Object object(robot.impl().pieces[i], where[i]);
-    DistanceData data;
-    data.request.gjk_solver_type = fcl::GST_INDEP;
-    data.request.distance_tolerance = 1e-12;
-    data.robot_piece = &object;
-    impl_->manager.distance(&object, &data, distance_callback);
-    if (data.nearest && data.best < out.distance) {
-      const Tag& tag = impl_->tag_of(data.nearest);
-      out = {data.best, tag.obstacle, tag.what};
-    }
-  }
+Clearance CollisionWorld::Impl::chain_clearance(const CollisionRobot& robot, std::vector<Object>& parts) const {
+  if (const CollisionHit hit = chain_hit(robot, parts); hit.colliding) return {0.0, hit.obstacle, hit.what};
+  Clearance out = unbounded();
+  for (Object& part : parts) lower_to_nearest(part, out);
   return out;
+}
+
+CollisionHit CollisionWorld::collides(const CollisionRobot& robot, const ChainPose& pose) const {
+  std::vector<Object> parts = placed_links(robot, pose);
+  return impl_->chain_hit(robot, parts);
+}
+
+Clearance CollisionWorld::clearance(const CollisionRobot& robot, const ChainPose& pose) const {
+  std::vector<Object> parts = placed_links(robot, pose);
+  return impl_->chain_clearance(robot, parts);
 }
 
 // --- motions -----------------------------------------------------------------------------
@@ -603,7 +637,7 @@ MotionResult CollisionWorld::motion_valid(const CollisionRobot& robot, const Pos
       [&](double s, CollisionHit& hit) {
         const Clearance c = clearance(robot, between(a, b, s));
         if (c.distance <= kTooClose) {
-          hit = {true, c.obstacle, c.what.empty() ? "too close to contact" : c.what};
+          hit = {true, c.obstacle, c.what};  // what it hits, or is that close to
           return -1.0;
         }
         return sweep > 0 ? c.distance / sweep : 2.0;
@@ -613,7 +647,7 @@ MotionResult CollisionWorld::motion_valid(const CollisionRobot& robot, const Pos
 MotionResult CollisionWorld::motion_valid(const CollisionRobot& robot, const ChainPose& a, const ChainPose& b,
                                           MotionCheck mode, double resolution) const {
   if (!(resolution > 0) || !std::isfinite(resolution)) throw InvalidArgument("the motion resolution must be positive");
-  link_transforms(robot, a);  // checks both poses
+  link_transforms(robot, a);  // checks both poses before any work
   link_transforms(robot, b);
   const std::vector<ChainLink>& links = robot.links();
   const double moved = (b.base.position - a.base.position).norm();
@@ -640,33 +674,21 @@ MotionResult CollisionWorld::motion_valid(const CollisionRobot& robot, const Cha
   return walk(
       mode, steps, [&](double s) { return collides(robot, between(a, b, s)); },
       [&](double s, CollisionHit& hit) {
-        const ChainPose at = between(a, b, s);
-        const Clearance c = clearance(robot, at);
+        // One placement of the links serves the walls, the obstacles, the clearance and the
+        // self-distance.
+        std::vector<Object> parts = placed_links(robot, between(a, b, s));
+        const Clearance c = impl_->chain_clearance(robot, parts);
         if (c.distance <= kTooClose) {
-          hit = c.distance > 0 ? CollisionHit{true, c.obstacle, c.what} : collides(robot, at);
-          if (!hit.colliding) hit = {true, c.obstacle, c.what};
+          hit = {true, c.obstacle, c.what};
           return -1.0;
         }
         // Non-adjacent links: two of them approach each other at most twice as fast as one moves.
-        const std::vector<fcl::Transform3<double>> where = link_transforms(robot, at);
-        double self = std::numeric_limits<double>::infinity();
-        fcl::DistanceRequest<double> request;
-        request.gjk_solver_type = fcl::GST_INDEP;
-        request.distance_tolerance = 1e-12;
-        for (std::size_t i = 0; i < links.size(); ++i) {
-          for (std::size_t j = i + 2; j < links.size(); ++j) {
-            const Object oi(robot.impl().pieces[i], where[i]), oj(robot.impl().pieces[j], where[j]);
-            fcl::DistanceResult<double> result;
-            fcl::distance(&oi, &oj, request, result);
-            self = std::min(self, std::max(0.0, result.min_distance));
-          }
-        }
+        const double self = self_distance(parts);
         if (self <= kTooClose) {
           hit = {true, std::nullopt, "links (self-collision)"};
           return -1.0;
         }
-        const double step = std::min(c.distance / sweep, self / (2 * sweep));
-        return sweep > 0 ? step : 2.0;
+        return sweep > 0 ? std::min(c.distance / sweep, self / (2 * sweep)) : 2.0;
       });
 }
 
