@@ -10,6 +10,8 @@
 #include <cspace/scene.hpp>
 #include <cspace/status.hpp>
 
+#include "format.hpp"
+
 #include <CLI/CLI.hpp>
 
 #include <cctype>
@@ -21,7 +23,6 @@
 #include <initializer_list>
 #include <iostream>
 #include <optional>
-#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -77,13 +78,6 @@ inline CLI::Validator whole_number(long lo, long hi) {
       "in [" + std::to_string(lo) + " - " + std::to_string(hi) + "]");
 }
 
-// A bound as short text: 1, 0.5.
-inline std::string shortest_number(double v) {
-  std::ostringstream out;
-  out << v;
-  return out.str();
-}
-
 /// A CLI11 validator: the text is a finite number of at least `lo` ("'abc' is not a number").
 inline CLI::Validator real_number(double lo = -HUGE_VAL) {
   return CLI::Validator(
@@ -93,10 +87,10 @@ inline CLI::Validator real_number(double lo = -HUGE_VAL) {
         if (text.empty() || std::isspace(static_cast<unsigned char>(text[0])) || *end != '\0' || !std::isfinite(v)) {
           return "'" + text + "' is not a number";
         }
-        if (v < lo) return "must be at least " + shortest_number(lo) + ", got " + text;
+        if (v < lo) return "must be at least " + shortest(lo) + ", got " + text;
         return {};
       },
-      std::isfinite(lo) ? ">= " + shortest_number(lo) : std::string());
+      std::isfinite(lo) ? ">= " + shortest(lo) : std::string());
 }
 
 /// A CLI11 validator for a file name: not empty.

@@ -160,20 +160,9 @@ void draw_region(SvgCanvas& canvas, SvgLayer layer, const Region& region, const 
 
 // One panel: the obstacles, the C-obstacles at heading k, their overlaps and the closed passages,
 // with the analysed robot drawn at start and goal at that heading.
-SvgCanvas panel(const Scene& scene, const Robot& robot, const OverlapAnalysis& a, std::size_t k, double width_px,
-                const std::string& title) {
+SvgCanvas panel(const Scene& scene, const Robot& robot, const OverlapAnalysis& a, std::size_t k, const Box2& view,
+                double width_px, const std::string& title) {
   SvgPalette palette;
-  // Grow the view so C-obstacles that reach past the bounds still show (the same view for every
-  // heading, so panels compare).
-  Box2 view = extent(scene);
-  for (const auto& heading : a.cobstacles) {
-    for (const Region& q : heading) {
-      if (q.empty()) continue;
-      const Box2 b = q.bounding_box();
-      view.min = view.min.cwiseMin(b.min);
-      view.max = view.max.cwiseMax(b.max);
-    }
-  }
   Scene shown = scene;
   if (robot.is_point()) {
     shown.robot.reset();
@@ -225,13 +214,24 @@ std::string picture(const Scene& scene, const std::string& path, const cspace::a
   const Robot& robot = chosen.robot;
   const std::string who = robot.is_point() ? std::string("point robot") : "robot " + robot.name + " (" + chosen.source + ")";
   const std::size_t n = a.thetas_degrees.size();
+  // Grow the view so C-obstacles that reach past the bounds still show: one view for every
+  // heading, so panels compare.
+  Box2 view = extent(scene);
+  for (const auto& heading : a.cobstacles) {
+    for (const Region& q : heading) {
+      if (q.empty()) continue;
+      const Box2 b = q.bounding_box();
+      view.min = view.min.cwiseMin(b.min);
+      view.max = view.max.cwiseMax(b.max);
+    }
+  }
   if (n == 1) {
-    return panel(scene, robot, a, 0, 800.0,
+    return panel(scene, robot, a, 0, view, 800.0,
                  "cspace-overlap: " + path + ", " + who + " at " + degrees(a.thetas_degrees[0]) + " degrees").str();
   }
   std::vector<SvgCanvas> panels;
   for (std::size_t k = 0; k < n; ++k) {
-    panels.push_back(panel(scene, robot, a, k, n > 4 ? 360.0 : 480.0, "heading " + degrees(a.thetas_degrees[k]) + " degrees"));
+    panels.push_back(panel(scene, robot, a, k, view, n > 4 ? 360.0 : 480.0, "heading " + degrees(a.thetas_degrees[k]) + " degrees"));
   }
   return svg_panels(panels, n > 4 ? 3 : 2, "cspace-overlap: " + path + ", " + who + ", " + apps::count(n, "heading", "headings"));
 }
