@@ -78,21 +78,28 @@ BENCHMARK(BM_Build)
     ->ArgsProduct({{stars, comb}, {250, 500, 1000, 2000}, {kNaive}})
     ->Unit(benchmark::kMillisecond)->Iterations(1);
 
+// Arguments: family, obstacle vertices, method. Stars: the typical family (paths of a few
+// segments); spiral: the query's worst case for the path's work (the path winds through the
+// whole corridor, one segment per two vertices, and its exact length sums them all).
 void BM_Query(benchmark::State& state) {
-  const Scene scene = random_polygons(static_cast<int>(state.range(0)));
-  const auto method = static_cast<VisibilityMethod>(state.range(1));
+  const int family = static_cast<int>(state.range(0));
+  const Scene scene = family_scene(family, static_cast<int>(state.range(1)));
+  const auto method = static_cast<VisibilityMethod>(state.range(2));
   const VisibilityGraph graph(scene, {method, {}, 0.0});
-  std::size_t settled = 0;
+  std::size_t settled = 0, segments = 0;
   for (auto _ : state) {
     const ShortestPath p = graph.shortest_path(scene.start->position, scene.goal->position);
     settled = p.settled;
+    segments = p.points.empty() ? 0 : p.points.size() - 1;
     benchmark::DoNotOptimize(settled);
   }
   state.counters["settled"] = static_cast<double>(settled);
-  state.SetLabel(method == VisibilityMethod::reduced ? "reduced" : "sweep");
+  state.counters["segments"] = static_cast<double>(segments);
+  state.SetLabel(std::string(kFamilies[family]) + (method == VisibilityMethod::reduced ? " reduced" : " sweep"));
 }
 BENCHMARK(BM_Query)
-    ->ArgsProduct({{250, 1000, 4000},
+    ->ArgsProduct({{stars, spiral},
+                   {250, 1000, 4000},
                    {static_cast<int>(VisibilityMethod::sweep), static_cast<int>(VisibilityMethod::reduced)}})
     ->Unit(benchmark::kMillisecond);
 
