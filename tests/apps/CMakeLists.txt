@@ -314,7 +314,8 @@ cspace_app_test(settings.audit_columns --exit 0 --stdout "columns: k = connectiv
 cspace_app_test(settings.wkt_drops --exit 0 --stdout "POLYGON"
   --stderr "cspace-convert: note: WKT cannot hold the bounds, the start, the goal and the obstacle names"
   -- ${CONVERT} ${DATA}/env1.scene --to wkt)
-cspace_app_test(settings.scene_drops_nothing --exit 0 --stdout "rect A 3 3 1 4" -- ${CONVERT} ${DATA}/env1.scene)
+# .scene holds everything: no note on stderr.
+cspace_app_test(settings.scene_drops_nothing --exit 0 --stdout "rect A 3 3 1 4" --empty-stderr -- ${CONVERT} ${DATA}/env1.scene)
 
 # Exact numbers print exactly: the hit point on x = 3 is (3, 0.48125), not an ulp off; lengths
 # are the nearest doubles of the exact sums (Python's decimal at 60 digits: 2√13 + 2√5 for env1).
@@ -372,7 +373,7 @@ cspace_app_test(review.empty_svg_name --exit 2 --empty-stdout --stderr "--svg: n
 cspace_app_test(review.empty_input_name --exit 2 --empty-stdout --stderr "IN: an empty file name" -- sh -c "${CONVERT} ''")
 cspace_app_test(review.compare_neither --exit 0 --stdout "shorter: neither reached the goal" -- ${BUG} compare ${TDATA}/ring.scene)
 cspace_app_test(review.scen_two_maps --exit 2 --stderr "the scenarios name more than one map" -- ${GRID} scen ${MAI}/two-maps.scen)
-cspace_app_test(review.help_no_empty_defaults --exit 0 --stdout "--start X Y" -- ${VISGRAPH} --help)
+cspace_app_test(review.help_shows_point_options --exit 0 --stdout "--start X Y" -- ${VISGRAPH} --help)
 cspace_app_test(review.minus_zero --exit 0 --stdout "headings (degrees): 0" -- ${OVERLAP} ${DATA}/env1.scene --theta -0)
 cspace_app_test(review.whole_number_space --exit 2 --stderr "' 4' is not a whole number" -- ${OVERLAP} ${DATA}/env1.scene --thetas " 4")
 # What the checks above cannot see in stdout: the WKT's numbers, and help without "=[]".

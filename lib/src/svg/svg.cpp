@@ -131,12 +131,17 @@ bool inside_rings(const std::vector<std::vector<Point2>>& rings, const Point2& p
 // `text` cut to fit `width_px` at `size_px` (with "…"), or whole when it fits.
 std::string fitted(std::string_view text, double size_px, double width_px) {
   if (text_px(text, size_px) <= width_px) return std::string(text);
+  // Whole characters while they and the ellipsis fit (at least one), widths added as we go.
+  const double ellipsis = text_px("\u2026", size_px);
   std::string out;
+  double used = 0;
   for (std::size_t i = 0; i < text.size();) {
     const detail::CodePoint c = detail::decode_utf8(text, i);
     const std::size_t n = c.length > 0 ? c.length : 1;
-    if (text_px(out + std::string(text.substr(i, n)) + "\u2026", size_px) > width_px && !out.empty()) break;
+    const double w = text_px(text.substr(i, n), size_px);
+    if (used + w + ellipsis > width_px && !out.empty()) break;
     out.append(text.substr(i, n));
+    used += w;
     i += n;
   }
   return out + "\u2026";
