@@ -7,6 +7,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include <array>
 #include <cmath>
 #include <random>
 #include <string>
@@ -34,28 +35,50 @@ void BM_BoxEnv2(benchmark::State& state) {
 }
 BENCHMARK(BM_BoxEnv2);
 
-// The box among N random 0.05-wide squares in a 10 x 10 world (typical: scattered), and the
-// same N squares stacked in one column under the robot's path (every check overlaps many boxes
-// of the tree's leaves: the broadphase's bad case).
+// The box among N obstacles in a 10 x 10 world, four families:
+//  0 "fixed size": random 0.01-wide squares, so the covered area (and the share of colliding
+//    poses) grows with N;
+//  1 "constant density": random 0.3-wide squares, one per unit area in a world that grows with N
+//    (side sqrt(N)), so a check meets the same neighbourhood at every N: only the broadphase's
+//    own work grows;
+//  2 "column": N squares stacked in one column (one deep branch of the tree);
+//  3 "slivers": N parallel diagonal strips 0.001 wide across the whole world, the worst case of
+//    any bounding-box broadphase: every strip's box is the world, so every check meets all N.
+double world_side(int n, int family) { return family == 1 ? std::sqrt(static_cast<double>(n)) : 10.0; }
+
+std::string obstacles_text(int n, int family) {
+  const double side = world_side(n, family);
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> c(0, side);
+  std::string text = "bounds -1 -1 " + std::to_string(side + 1) + " " + std::to_string(side + 1) + "\n";
+  for (int k = 0; k < n; ++k) {
+    const std::string name = "R" + std::to_string(k);
+    if (family == 3) {
+      const double x = -10.0 + 20.0 * (k + 0.5) / n;
+      text += "obstacle " + name + " " + std::to_string(x) + " 0 " + std::to_string(x + 0.001) + " 0 " + std::to_string(x + 10.001) +
+              " 10 " + std::to_string(x + 10) + " 10\n";
+      continue;
+    }
+    const double w = family == 1 ? 0.3 : 0.01;
+    const double x = family == 2 ? 5.0 + 0.01 * (k % 7) : c(rng), y = family == 2 ? 10.0 * k / n : c(rng);
+    text += "rect " + name + " " + std::to_string(x) + " " + std::to_string(y) + " " + std::to_string(w) + " " + std::to_string(w) + "\n";
+  }
+  return text;
+}
+
 void BM_BoxRandomObstacles(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));
-  const bool column = state.range(1) == 1;
-  std::mt19937_64 rng(5);
-  std::uniform_real_distribution<double> c(0, 10);
-  std::string text = "bounds -1 -1 11 11\n";
-  for (int k = 0; k < n; ++k) {
-    const double x = column ? 5.0 + 0.01 * (k % 7) : c(rng), y = column ? 10.0 * k / n : c(rng);
-    text += "rect R" + std::to_string(k) + " " + std::to_string(x) + " " + std::to_string(y) + " 0.005 0.005\n";
-  }
-  const CollisionWorld world(parse_scene(text));
+  const int family = static_cast<int>(state.range(1));
+  const CollisionWorld world(parse_scene(obstacles_text(n, family)));
   const CollisionRobot box = CollisionRobot::box(0.2, 0.1);
-  const std::vector<Pose2> poses = random_poses(4096, 0, 10, 2);
-  std::size_t i = 0;
-  for (auto _ : state) benchmark::DoNotOptimize(world.collides(box, poses[i++ & 4095]).colliding);
+  const std::vector<Pose2> poses = random_poses(4096, 0, world_side(n, family), 2);
+  std::size_t i = 0, hits = 0;
+  for (auto _ : state) hits += world.collides(box, poses[i++ & 4095]).colliding;
   state.SetItemsProcessed(state.iterations());
-  state.SetLabel(column ? "column" : "scattered");
+  state.counters["colliding"] = static_cast<double>(hits) / static_cast<double>(state.iterations());
+  state.SetLabel(std::array<const char*, 4>{"fixed size", "constant density", "column", "slivers"}[static_cast<std::size_t>(family)]);
 }
-BENCHMARK(BM_BoxRandomObstacles)->ArgsProduct({{10, 100, 1000, 10000}, {0, 1}});
+BENCHMARK(BM_BoxRandomObstacles)->ArgsProduct({{10, 100, 1000, 10000}, {0, 1, 2, 3}});
 
 void BM_ChainHorn(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));

@@ -23,6 +23,7 @@
 #include <Eigen/Geometry>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <list>
@@ -146,6 +147,49 @@ bool is_axis_rectangle(const Polygon& p) {
   return true;
 }
 
+// The turn by `theta` as the matrix every placement uses: the walls' vertex checks, the tight
+// boxes below and FCL's transforms see the same rotated points.
+Eigen::Matrix2d turn_matrix(double theta) {
+  const double c = std::cos(theta), s = std::sin(theta);
+  Eigen::Matrix2d r;
+  r << c, -s, s, c;
+  return r;
+}
+
+fcl::Transform3<double> transform_of(const Eigen::Matrix2d& turn, const Point2& at) {
+  fcl::Transform3<double> t = fcl::Transform3<double>::Identity();
+  t.linear().topLeftCorner<2, 2>() = turn;
+  t.translation() = fcl::Vector3<double>(at.x(), at.y(), 0);
+  return t;
+}
+
+// A robot part placed for one query, with its tight bounding box. FCL bounds a turned object
+// by a cube as wide as its local box's circumscribed sphere, which for a prism far taller than
+// the scene covers the whole scene, so the broadphase would hand every obstacle to the
+// narrowphase. Here the box is the part's placed vertices in the plane (padded by a few
+// rounding errors) and its height in z. Built from a null geometry first, so that the shared
+// robot geometry is never written (FCL's constructors recompute its local box: a data race
+// between threads).
+class Part : public Object {
+ public:
+  Part(const std::shared_ptr<Geometry>& geometry, const fcl::Transform3<double>& where, Point2 lo, Point2 hi, double half_height)
+      : Object(std::shared_ptr<Geometry>()) {
+    cgeom = geometry;
+    cgeom_const = geometry;
+    t = where;
+    user_data = nullptr;
+    const double pad = 1e-12 * std::max({1.0, lo.cwiseAbs().maxCoeff(), hi.cwiseAbs().maxCoeff()});
+    aabb.min_ = fcl::Vector3<double>(lo.x() - pad, lo.y() - pad, -half_height);
+    aabb.max_ = fcl::Vector3<double>(hi.x() + pad, hi.y() + pad, half_height);
+  }
+};
+
+// A chain's links placed for one pose: each link's part and its four corners in the plane.
+struct PlacedChain {
+  std::vector<Part> links;
+  std::vector<std::array<Point2, 4>> corners;
+};
+
 }  // namespace
 
 // --- robots ------------------------------------------------------------------------------
@@ -157,6 +201,7 @@ struct CollisionRobot::Impl {
   std::vector<std::vector<Point2>> rings;  // the convex pieces, body frame
   std::vector<std::shared_ptr<Geometry>> pieces;
   double radius = 0;
+  double half_height = 1;  // of every piece
 };
 
 namespace {
@@ -172,8 +217,11 @@ std::shared_ptr<const CollisionRobot::Impl> robot_from(const std::string& name, 
   }
   // The robot's prisms reach half as far in z as the obstacles' (both far beyond any in-plane
   // size), so every contact FCL finds is a contact in the plane.
-  const double half = std::max(kRobotHalfHeight, 1e3 * impl->radius);
-  for (const auto& r : rings) impl->pieces.push_back(prism(r, half));
+  impl->half_height = std::max(kRobotHalfHeight, 1e3 * impl->radius);
+  for (const auto& r : rings) {
+    impl->pieces.push_back(prism(r, impl->half_height));
+    impl->pieces.back()->computeLocalAABB();  // once, here: placements never write it
+  }
   return impl;
 }
 
@@ -213,10 +261,13 @@ CollisionRobot CollisionRobot::chain(const std::vector<ChainLink>& links) {
     reach += l.length;
   }
   impl->radius = reach;
-  const double half = std::max(kRobotHalfHeight, 1e3 * reach);
+  impl->half_height = std::max(kRobotHalfHeight, 1e3 * reach);
   // A link is a box along its x axis, centred on the link's middle (width 0: a flat box, which
   // FCL's GJK treats as the segment it is).
-  for (const ChainLink& l : links) impl->pieces.push_back(std::make_shared<fcl::Box<double>>(l.length, l.width, 2 * half));
+  for (const ChainLink& l : links) {
+    impl->pieces.push_back(std::make_shared<fcl::Box<double>>(l.length, l.width, 2 * impl->half_height));
+    impl->pieces.back()->computeLocalAABB();
+  }
   return CollisionRobot(std::move(impl));
 }
 
@@ -253,6 +304,11 @@ struct CollisionWorld::Impl {
       objects[i]->computeAABB();
       raw.push_back(objects[i].get());
     }
+    // FCL's default top-down build splits each node along its box's longest side, which for
+    // prisms far taller than the scene is z, where every centre is 0: the tree degenerates into
+    // a list (a check then grows linearly with the obstacles). The other top-down rule splits
+    // along the axis whose centres divide most evenly, which is never z here.
+    manager.tree_topdown_level = 1;
     manager.registerObjects(raw);
     manager.setup();
   }
@@ -270,8 +326,8 @@ struct CollisionWorld::Impl {
   // `out` lowered to the part's distance to the nearest obstacle or wall, when nearer.
   void lower_to_nearest(Object& part, Clearance& out) const;
   // A chain's placed links against the walls, the obstacles and each other; its clearance.
-  CollisionHit chain_hit(const CollisionRobot& robot, std::vector<Object>& parts) const;
-  Clearance chain_clearance(const CollisionRobot& robot, std::vector<Object>& parts) const;
+  CollisionHit chain_hit(PlacedChain& chain) const;
+  Clearance chain_clearance(PlacedChain& chain) const;
 };
 
 CollisionWorld::CollisionWorld(const Scene& scene) : impl_(std::make_unique<Impl>()) {
@@ -332,12 +388,6 @@ std::size_t CollisionWorld::objects() const { return impl_->objects.size(); }
 
 namespace {
 
-fcl::Transform3<double> transform_of(const Pose2& pose) {
-  fcl::Transform3<double> t = fcl::Transform3<double>::Identity();
-  t.linear() = Eigen::AngleAxisd(pose.theta, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-  t.translation() = fcl::Vector3<double>(pose.position.x(), pose.position.y(), 0);
-  return t;
-}
 
 struct CollideData {
   fcl::CollisionRequest<double> request;
@@ -429,18 +479,28 @@ Clearance unbounded() { return {std::numeric_limits<double>::infinity(), std::nu
 
 CollisionHit CollisionWorld::collides(const CollisionRobot& robot, const Pose2& pose) const {
   require_rigid(robot);
-  if (impl_->bounds || impl_->enclosed) {
-    const Eigen::Rotation2Dd turn(pose.theta);
-    for (const auto& ring : robot.impl().rings) {
-      for (const Point2& v : ring) {
-        if (auto hit = impl_->wall_hit(turn * v + pose.position)) return *hit;
+  const CollisionRobot::Impl& r = robot.impl();
+  const Eigen::Matrix2d turn = turn_matrix(pose.theta);
+  // Every vertex against the walls first (they may be too thin for FCL to report), keeping
+  // each piece's placed box for the broadphase.
+  std::vector<std::pair<Point2, Point2>> boxes(r.rings.size());
+  const bool walls = impl_->bounds || impl_->enclosed;
+  for (std::size_t k = 0; k < r.rings.size(); ++k) {
+    Point2 lo = Point2::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
+    for (const Point2& v : r.rings[k]) {
+      const Point2 p = turn * v + pose.position;
+      if (walls) {
+        if (auto hit = impl_->wall_hit(p)) return *hit;
       }
+      lo = lo.cwiseMin(p);
+      hi = hi.cwiseMax(p);
     }
+    boxes[k] = {lo, hi};
   }
-  const fcl::Transform3<double> where = transform_of(pose);
-  for (const auto& piece : robot.impl().pieces) {
-    Object object(piece, where);
-    if (auto hit = impl_->obstacle_hit(object)) return *hit;
+  const fcl::Transform3<double> where = transform_of(turn, pose.position);
+  for (std::size_t k = 0; k < r.pieces.size(); ++k) {
+    Part part(r.pieces[k], where, boxes[k].first, boxes[k].second, r.half_height);
+    if (auto hit = impl_->obstacle_hit(part)) return *hit;
   }
   return {};
 }
@@ -454,11 +514,19 @@ std::vector<bool> CollisionWorld::collides(const CollisionRobot& robot, const st
 
 Clearance CollisionWorld::clearance(const CollisionRobot& robot, const Pose2& pose) const {
   if (const CollisionHit hit = collides(robot, pose); hit.colliding) return {0.0, hit.obstacle, hit.what};
-  const fcl::Transform3<double> where = transform_of(pose);
+  const CollisionRobot::Impl& r = robot.impl();
+  const Eigen::Matrix2d turn = turn_matrix(pose.theta);
+  const fcl::Transform3<double> where = transform_of(turn, pose.position);
   Clearance out = unbounded();
-  for (const auto& piece : robot.impl().pieces) {
-    Object object(piece, where);
-    impl_->lower_to_nearest(object, out);
+  for (std::size_t k = 0; k < r.pieces.size(); ++k) {
+    Point2 lo = Point2::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
+    for (const Point2& v : r.rings[k]) {
+      const Point2 p = turn * v + pose.position;
+      lo = lo.cwiseMin(p);
+      hi = hi.cwiseMax(p);
+    }
+    Part part(r.pieces[k], where, lo, hi, r.half_height);
+    impl_->lower_to_nearest(part, out);
   }
   return out;
 }
@@ -467,8 +535,9 @@ Clearance CollisionWorld::clearance(const CollisionRobot& robot, const Pose2& po
 
 namespace {
 
-// Each link's transform (box centre and heading) for a chain pose, after checking the pose.
-std::vector<fcl::Transform3<double>> link_transforms(const CollisionRobot& robot, const ChainPose& pose) {
+// The chain's links placed at a pose, after checking the pose: made once per pose for every
+// query.
+PlacedChain placed_links(const CollisionRobot& robot, const ChainPose& pose) {
   if (!robot.is_chain()) throw InvalidArgument("a ChainPose places a chain; this robot is rigid");
   const std::vector<ChainLink>& links = robot.links();
   if (pose.joints.size() != links.size()) {
@@ -476,30 +545,33 @@ std::vector<fcl::Transform3<double>> link_transforms(const CollisionRobot& robot
                           std::to_string(pose.joints.size()) + " joint angles");
   }
   if (!pose.base.position.allFinite() || !std::isfinite(pose.base.theta)) throw InvalidArgument("the chain's base pose is not finite");
-  std::vector<fcl::Transform3<double>> out;
+  for (std::size_t i = 0; i < links.size(); ++i) {
+    if (!std::isfinite(pose.joints[i])) throw InvalidArgument("joint angle " + std::to_string(i + 1) + " is not finite");
+  }
+  PlacedChain out;
+  out.links.reserve(links.size());
+  out.corners.reserve(links.size());
   Point2 at = pose.base.position;
   double heading = pose.base.theta;
   for (std::size_t i = 0; i < links.size(); ++i) {
-    if (!std::isfinite(pose.joints[i])) throw InvalidArgument("joint angle " + std::to_string(i + 1) + " is not finite");
     heading += pose.joints[i];
-    const Point2 direction(std::cos(heading), std::sin(heading));
-    out.push_back(transform_of(Pose2{at + direction * (links[i].length / 2), heading}));
-    at += direction * links[i].length;
+    const Eigen::Matrix2d turn = turn_matrix(heading);
+    const Point2 along = turn.col(0) * links[i].length, across = turn.col(1) * (links[i].width / 2);
+    const Point2 end = at + along;
+    out.corners.push_back({at - across, at + across, end + across, end - across});
+    Point2 lo = out.corners.back()[0], hi = lo;
+    for (const Point2& c : out.corners.back()) {
+      lo = lo.cwiseMin(c);
+      hi = hi.cwiseMax(c);
+    }
+    out.links.emplace_back(robot.impl().pieces[i], transform_of(turn, at + along / 2), lo, hi, robot.impl().half_height);
+    at = end;
   }
   return out;
 }
 
-// The chain's links as FCL objects at a pose (checked), made once per pose for every query.
-std::vector<Object> placed_links(const CollisionRobot& robot, const ChainPose& pose) {
-  const std::vector<fcl::Transform3<double>> where = link_transforms(robot, pose);
-  std::vector<Object> links;
-  links.reserve(where.size());
-  for (std::size_t i = 0; i < where.size(); ++i) links.emplace_back(robot.impl().pieces[i], where[i]);
-  return links;
-}
-
 // The least distance between links that do not share a joint (0 when two meet).
-double self_distance(const std::vector<Object>& links) {
+double self_distance(const std::vector<Part>& links) {
   fcl::DistanceRequest<double> request;
   request.gjk_solver_type = fcl::GST_INDEP;
   request.distance_tolerance = 1e-12;
@@ -516,24 +588,22 @@ double self_distance(const std::vector<Object>& links) {
 
 }  // namespace
 
-CollisionHit CollisionWorld::Impl::chain_hit(const CollisionRobot& robot, std::vector<Object>& parts) const {
-  const std::vector<ChainLink>& links = robot.links();
+CollisionHit CollisionWorld::Impl::chain_hit(PlacedChain& chain) const {
   // The walls first (every link corner strictly inside the bounds), then the obstacles, then
   // the links against each other.
   if (bounds || enclosed) {
-    for (std::size_t i = 0; i < links.size(); ++i) {
-      const double hl = links[i].length / 2, hw = links[i].width / 2;
-      for (const auto& [u, v] : {std::pair{hl, hw}, std::pair{hl, -hw}, std::pair{-hl, hw}, std::pair{-hl, -hw}}) {
-        const fcl::Vector3<double> c = parts[i].getTransform() * fcl::Vector3<double>(u, v, 0);
-        if (auto hit = wall_hit({c.x(), c.y()})) return *hit;
+    for (const auto& corners : chain.corners) {
+      for (const Point2& c : corners) {
+        if (auto hit = wall_hit(c)) return *hit;
       }
     }
   }
-  for (Object& part : parts) {
+  for (Part& part : chain.links) {
     if (auto hit = obstacle_hit(part)) return *hit;
   }
   // Self-collision between links that do not share a joint.
   const fcl::CollisionRequest<double> request;
+  std::vector<Part>& parts = chain.links;
   for (std::size_t i = 0; i < parts.size(); ++i) {
     for (std::size_t j = i + 2; j < parts.size(); ++j) {
       if (!parts[i].getAABB().overlap(parts[j].getAABB())) continue;
@@ -547,21 +617,21 @@ CollisionHit CollisionWorld::Impl::chain_hit(const CollisionRobot& robot, std::v
   return {};
 }
 
-Clearance CollisionWorld::Impl::chain_clearance(const CollisionRobot& robot, std::vector<Object>& parts) const {
-  if (const CollisionHit hit = chain_hit(robot, parts); hit.colliding) return {0.0, hit.obstacle, hit.what};
+Clearance CollisionWorld::Impl::chain_clearance(PlacedChain& chain) const {
+  if (const CollisionHit hit = chain_hit(chain); hit.colliding) return {0.0, hit.obstacle, hit.what};
   Clearance out = unbounded();
-  for (Object& part : parts) lower_to_nearest(part, out);
+  for (Part& part : chain.links) lower_to_nearest(part, out);
   return out;
 }
 
 CollisionHit CollisionWorld::collides(const CollisionRobot& robot, const ChainPose& pose) const {
-  std::vector<Object> parts = placed_links(robot, pose);
-  return impl_->chain_hit(robot, parts);
+  PlacedChain chain = placed_links(robot, pose);
+  return impl_->chain_hit(chain);
 }
 
 Clearance CollisionWorld::clearance(const CollisionRobot& robot, const ChainPose& pose) const {
-  std::vector<Object> parts = placed_links(robot, pose);
-  return impl_->chain_clearance(robot, parts);
+  PlacedChain chain = placed_links(robot, pose);
+  return impl_->chain_clearance(chain);
 }
 
 // --- motions -----------------------------------------------------------------------------
@@ -647,8 +717,8 @@ MotionResult CollisionWorld::motion_valid(const CollisionRobot& robot, const Pos
 MotionResult CollisionWorld::motion_valid(const CollisionRobot& robot, const ChainPose& a, const ChainPose& b,
                                           MotionCheck mode, double resolution) const {
   if (!(resolution > 0) || !std::isfinite(resolution)) throw InvalidArgument("the motion resolution must be positive");
-  link_transforms(robot, a);  // checks both poses before any work
-  link_transforms(robot, b);
+  placed_links(robot, a);  // checks both poses before any work
+  placed_links(robot, b);
   const std::vector<ChainLink>& links = robot.links();
   const double moved = (b.base.position - a.base.position).norm();
   const double base_turn = std::fabs(turn_between(a.base.theta, b.base.theta));
@@ -676,14 +746,14 @@ MotionResult CollisionWorld::motion_valid(const CollisionRobot& robot, const Cha
       [&](double s, CollisionHit& hit) {
         // One placement of the links serves the walls, the obstacles, the clearance and the
         // self-distance.
-        std::vector<Object> parts = placed_links(robot, between(a, b, s));
-        const Clearance c = impl_->chain_clearance(robot, parts);
+        PlacedChain chain = placed_links(robot, between(a, b, s));
+        const Clearance c = impl_->chain_clearance(chain);
         if (c.distance <= kTooClose) {
           hit = {true, c.obstacle, c.what};
           return -1.0;
         }
         // Non-adjacent links: two of them approach each other at most twice as fast as one moves.
-        const double self = self_distance(parts);
+        const double self = self_distance(chain.links);
         if (self <= kTooClose) {
           hit = {true, std::nullopt, "links (self-collision)"};
           return -1.0;
