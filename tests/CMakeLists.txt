@@ -49,6 +49,7 @@ add_executable(cspace_internal_tests
 )
 target_link_libraries(cspace_internal_tests PRIVATE cspace_objects GTest::gtest_main)
 target_include_directories(cspace_internal_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(cspace_internal_tests PRIVATE CSPACE_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 cspace_set_warnings(cspace_internal_tests)
 gtest_discover_tests(cspace_internal_tests DISCOVERY_TIMEOUT 60 TEST_PREFIX internal.)
 

@@ -400,5 +400,36 @@ cspace_app_test(check.bad_poses --exit 1 --empty-stdout --stderr "poses-not-a-nu
   -- ${CHECKAPP} ${DATA}/env1.scene --robot-rect 1 0.5 --poses ${TDATA}/poses-not-a-number.txt)
 cspace_app_test(check.needs_robot --exit 2 --empty-stdout --stderr "cspace-check needs a robot with an outline"
   -- ${CHECKAPP} ${DATA}/env1.scene)
+# Chains: the scene's (chain-horn-10 at its start), one from the options, and every bad value.
+cspace_app_test(check.chain_scene --exit 0 --stdout "chain horn10 (the scene's, 10 links" --stdout "joints: 0 18 18" --stdout "free"
+  -- ${CHECKAPP} ${DATA}/chain-horn-10.scene)
+cspace_app_test(check.chain_options_json --exit 0 --stdout "\"colliding\": true" --stdout "\"hit\": \"B\"" --stdout "\"kind\": \"chain\""
+  -- ${CHECKAPP} ${DATA}/env2.scene --chain 3 --link-length 1 --link-width 0.1 --base 4.5 5.5 0 --joints 0 0 0 --json)
+cspace_app_test(check.chain_svg --exit 0 --stdout "colliding links 1 and 3" --xml chain.svg
+  -- ${CHECKAPP} ${DATA}/env2.scene --chain 3 --link-length 1 --base 1 8 0 --joints 0 170 170 --svg chain.svg)
+cspace_app_test(check.chain_beyond_bounds --exit 0 --stdout "colliding bounds"
+  -- ${CHECKAPP} ${DATA}/env2.scene --chain 2 --base 20 20 0)
+cspace_app_test(check.chain_poses --exit 0 --stdout "free\ncolliding lower" --stderr "2 poses in"
+  -- ${CHECKAPP} ${DATA}/chain-horn-10.scene --poses ${TDATA}/horn-10-joints.txt)
+cspace_app_test(check.chain_zero_links --exit 1 --empty-stdout --stderr "--chain: a chain needs a whole number of links from 1 to 100000, got '0'"
+  -- ${CHECKAPP} ${DATA}/env2.scene --chain 0)
+cspace_app_test(check.chain_negative_width --exit 1 --empty-stdout --stderr "--link-width: a link's width must not be negative, got -0.5"
+  -- ${CHECKAPP} ${DATA}/env2.scene --chain 3 --link-width -0.5)
+cspace_app_test(check.chain_nan_width --exit 1 --empty-stdout --stderr "--link-width: 'nan' is not a finite number"
+  -- ${CHECKAPP} ${DATA}/env2.scene --chain 3 --link-width nan)
+cspace_app_test(check.chain_infinite_angle --exit 1 --empty-stdout --stderr "--joints: 'inf' is not a finite number"
+  -- ${CHECKAPP} ${DATA}/env2.scene --chain 2 --joints 10 inf)
+cspace_app_test(check.chain_joint_count --exit 1 --empty-stdout --stderr "--joints: the chain has 3 links but 2 angles were given"
+  -- ${CHECKAPP} ${DATA}/env2.scene --chain 3 --joints 10 20)
+cspace_app_test(check.chain_nan_base --exit 1 --empty-stdout --stderr "--base: 'nan' is not a finite number"
+  -- ${CHECKAPP} ${DATA}/env2.scene --chain 3 --base 1 nan 0)
+cspace_app_test(check.chain_bad_poses --exit 1 --empty-stdout --stderr "horn-10-bad-joints.txt:2:1: error: a pose is 10 joint angles in degrees (one per link), got 3 values"
+  -- ${CHECKAPP} ${DATA}/chain-horn-10.scene --poses ${TDATA}/horn-10-bad-joints.txt)
+cspace_app_test(check.chain_and_rect --exit 2 --empty-stdout --stderr "--chain and --robot/--robot-rect name two robots"
+  -- ${CHECKAPP} ${DATA}/env2.scene --chain 3 --robot-rect 1 1)
+cspace_app_test(check.joints_without_chain --exit 2 --empty-stdout --stderr "are for a chain: give --chain N"
+  -- ${CHECKAPP} ${DATA}/env2.scene --robot-rect 1 1 --joints 1 2)
+cspace_app_test(check.chain_pose --exit 2 --empty-stdout --stderr "--pose places a rigid robot"
+  -- ${CHECKAPP} ${DATA}/env2.scene --chain 3 --pose 1 1 0)
 cspace_app_test(check.slice_needs_svg --exit 2 --empty-stdout --stderr "--slice draws a picture"
   -- ${CHECKAPP} ${DATA}/env1.scene --robot-rect 1 1 --slice)

@@ -2,7 +2,9 @@
 // FCL's verdicts against exact geometry: on random poses, CollisionWorld::collides equals the
 // exact answer (the robot placed in doubles, those doubles read exactly, related to every
 // obstacle and the bounds with CGAL), and clearance the exact distance, for every pose not
-// within 1e-9 of contact.
+// within 1e-9 of contact. Rigid robots (a box, a non-convex polygon) and 10-link chains (line
+// segments in OMPL's horn channel; wide links among the write-up's obstacles, self-collision
+// included).
 #include <cspace/collision.hpp>
 #include <cspace/region.hpp>
 #include <cspace/scene_io.hpp>
@@ -14,9 +16,11 @@
 
 #include <Eigen/Geometry>
 
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <random>
+#include <string>
 
 namespace cspace {
 namespace {
@@ -161,6 +165,213 @@ TEST(CollisionOracle, NonConvexRobotAgreesWithExactGeometry) {
   std::vector<Point2> body;
   for (const ExactPoint2& v : r.robot->shape.vertices) body.push_back(v.approx());
   compare("L-shaped", oracle_scene(), CollisionRobot::rigid(*r.robot), body, test::trials(10000), 11);
+}
+
+// --- chains ------------------------------------------------------------------------------
+
+double distance(const detail::CSegment& a, const detail::CSegment& b) {
+  return std::sqrt(CGAL::to_double(CGAL::squared_distance(a, b)));
+}
+double distance(const detail::CPoint& p, const detail::CSegment& s) {
+  return std::sqrt(CGAL::to_double(CGAL::squared_distance(p, s)));
+}
+
+// An obstacle's exact boundary, converted once.
+struct ExactObstacle {
+  std::vector<detail::CSegment> edges;
+  detail::CPolygonWithHoles shape;
+  Point2 lo, hi;  // its box in doubles, for skipping far obstacles only
+};
+
+std::vector<ExactObstacle> exact_obstacles(const Scene& scene) {
+  std::vector<ExactObstacle> out;
+  for (const Obstacle& o : scene.obstacles) {
+    ExactObstacle e{segments_of(o.shape.outer), detail::to_cgal(o.shape), {}, {}};
+    for (const Polygon& h : o.shape.holes) {
+      const auto more = segments_of(h);
+      e.edges.insert(e.edges.end(), more.begin(), more.end());
+    }
+    const ExactBox2 b = bounding_box(o.shape.outer);
+    e.lo = b.min.approx();
+    e.hi = b.max.approx();
+    out.push_back(std::move(e));
+  }
+  return out;
+}
+
+// A segment link against one obstacle, exactly: it collides when it meets an edge or lies
+// inside; the verdict is near (not compared) when an end of either segment of a crossing lies
+// within kNear of the other, since only then can a move of kNear undo or make the crossing.
+// Obstacles whose box lies farther than the nearest distance so far (plus a margin far above
+// rounding) are skipped: they can neither meet the link nor be nearest.
+void segment_against(const detail::CSegment& s, const std::array<Point2, 2>& ends, const ExactObstacle& o, Exact& e,
+                     double& nearest) {
+  const Point2 lo = ends[0].cwiseMin(ends[1]), hi = ends[0].cwiseMax(ends[1]);
+  const double gap = std::max({o.lo.x() - hi.x(), lo.x() - o.hi.x(), o.lo.y() - hi.y(), lo.y() - o.hi.y(), 0.0});
+  if (gap > nearest + 1e-6) return;
+  bool meets = false;
+  double ends_apart = HUGE_VAL;  // least distance of a segment end to the other shape's segments
+  double apart = HUGE_VAL;
+  for (const auto& edge : o.edges) {
+    if (CGAL::do_intersect(s, edge)) meets = true;
+    ends_apart = std::min({ends_apart, distance(s.source(), edge), distance(s.target(), edge), distance(edge.source(), s)});
+    apart = std::min(apart, distance(s, edge));
+  }
+  if (meets || detail::bounded_side(o.shape, s.source()) == CGAL::ON_BOUNDED_SIDE) {
+    e.colliding = true;
+    if (ends_apart <= kNear) e.near = true;
+    return;
+  }
+  nearest = std::min(nearest, apart);
+}
+
+void point_in_bounds(const Scene& scene, const Point2& p, Exact& e, double& nearest) {
+  if (!scene.bounds) return;
+  const Point2 lo = scene.bounds->min.approx(), hi = scene.bounds->max.approx();
+  const double inside = std::min({p.x() - lo.x(), hi.x() - p.x(), p.y() - lo.y(), hi.y() - p.y()});
+  if (inside <= 0) e.colliding = true;
+  if (std::fabs(inside) <= kNear) e.near = true;
+  nearest = std::min(nearest, inside);
+}
+
+// The chain placed in doubles the plain way (each link from the previous one's end along the
+// summed heading), read exactly: segments for width-0 links, rectangles otherwise.
+struct PlacedChain {
+  std::vector<std::array<Point2, 2>> ends;
+  std::vector<Polygon> outlines;  // wide links only
+};
+
+PlacedChain place(const std::vector<ChainLink>& links, const ChainPose& pose) {
+  PlacedChain out;
+  Point2 at = pose.base.position;
+  double heading = pose.base.theta;
+  for (std::size_t i = 0; i < links.size(); ++i) {
+    heading += pose.joints[i];
+    const Point2 d(std::cos(heading), std::sin(heading));
+    const Point2 end = at + d * links[i].length;
+    out.ends.push_back({at, end});
+    if (links[i].width > 0) {
+      const Point2 n = Point2(-d.y(), d.x()) * (links[i].width / 2);
+      Polygon p;
+      for (const Point2& c : {Point2(at - n), Point2(end - n), Point2(end + n), Point2(at + n)}) {
+        p.vertices.push_back({Decimal::from_double(c.x()), Decimal::from_double(c.y())});
+      }
+      out.outlines.push_back(p);
+    }
+    at = end;
+  }
+  return out;
+}
+
+detail::CSegment exact_segment(const std::array<Point2, 2>& ends) {
+  auto point = [](const Point2& p) { return detail::to_cgal(ExactPoint2{Decimal::from_double(p.x()), Decimal::from_double(p.y())}); };
+  return {point(ends[0]), point(ends[1])};
+}
+
+Exact exact_chain_answer(const Scene& scene, const std::vector<ExactObstacle>& obstacles, const std::vector<ChainLink>& links,
+                         const PlacedChain& c) {
+  Exact e;
+  double nearest = HUGE_VAL;
+  const bool wide = !c.outlines.empty();
+  std::vector<detail::CSegment> segments;
+  for (std::size_t i = 0; i < links.size(); ++i) {
+    if (wide) {
+      const Exact l = exact_answer(scene, c.outlines[i]);
+      e.colliding = e.colliding || l.colliding;
+      e.near = e.near || l.near;
+      if (!l.colliding) nearest = std::min(nearest, l.distance);
+      continue;
+    }
+    segments.push_back(exact_segment(c.ends[i]));
+    for (const ExactObstacle& o : obstacles) segment_against(segments.back(), c.ends[i], o, e, nearest);
+    for (const Point2& p : c.ends[i]) point_in_bounds(scene, p, e, nearest);
+  }
+  // Links that do not share a joint.
+  for (std::size_t i = 0; i < links.size(); ++i) {
+    for (std::size_t j = i + 2; j < links.size(); ++j) {
+      if (wide) {
+        const Region a{c.outlines[i]}, b{c.outlines[j]};
+        const Relation rel = relate(a, b);
+        if (rel.contact != Contact::disjoint) e.colliding = true;
+        if (rel.contact == Contact::touching) e.near = true;
+        if (rel.contact == Contact::overlapping) {
+          const Region common = a.intersected(b);
+          if (common.area() / perimeter(common) <= kNear) e.near = true;
+        }
+        if (rel.contact == Contact::disjoint) {
+          double d = HUGE_VAL;
+          for (const auto& p : segments_of(c.outlines[i])) {
+            for (const auto& q : segments_of(c.outlines[j])) d = std::min(d, distance(p, q));
+          }
+          if (d <= kNear) e.near = true;
+        }
+        continue;
+      }
+      const detail::CSegment &a = segments[i], &b = segments[j];
+      const double ends = std::min({distance(a.source(), b), distance(a.target(), b), distance(b.source(), a), distance(b.target(), a)});
+      if (CGAL::do_intersect(a, b)) e.colliding = true;
+      if (ends <= kNear || distance(a, b) <= kNear) e.near = true;
+    }
+  }
+  e.distance = nearest;
+  if (!e.colliding && nearest <= kNear) e.near = true;
+  return e;
+}
+
+// Random joint angles within `spread` of `middle` on a base drawn by `base`.
+template <class Base>
+void compare_chain(const char* kind, const Scene& scene, const std::vector<ChainLink>& links, const std::vector<double>& middle,
+                   double spread, Base base, int poses, std::uint64_t seed) {
+  const CollisionWorld world(scene);
+  const std::vector<ExactObstacle> obstacles = exact_obstacles(scene);
+  const CollisionRobot robot = CollisionRobot::chain(links);
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> joint(-spread, spread);
+  int compared = 0, near = 0, colliding = 0, free = 0, self = 0;
+  for (int i = 0; i < poses; ++i) {
+    ChainPose pose{base(rng), std::vector<double>(links.size())};
+    for (std::size_t k = 0; k < links.size(); ++k) pose.joints[k] = middle[k] + joint(rng);
+    const Exact e = exact_chain_answer(scene, obstacles, links, place(links, pose));
+    if (e.near) {
+      ++near;
+      continue;
+    }
+    ++compared;
+    const CollisionHit hit = world.collides(robot, pose);
+    ASSERT_EQ(hit.colliding, e.colliding) << kind << " pose " << i << " (" << hit.what << ")";
+    if (e.colliding) {
+      ++colliding;
+      self += hit.what.rfind("links ", 0) == 0;
+      continue;
+    }
+    ++free;
+    const double c = world.clearance(robot, pose).distance;
+    ASSERT_NEAR(c, e.distance, 1e-9 * std::max(1.0, e.distance)) << kind << " pose " << i;
+  }
+  std::printf("%s: %d poses compared (%d colliding, %d of them with itself; %d free), %d within 1e-9 of contact\n", kind,
+              compared, colliding, self, free, near);
+  EXPECT_GT(colliding, poses / 10);
+  EXPECT_GT(free, poses / 10);
+}
+
+TEST(CollisionOracle, SegmentChainInTheHornAgreesWithExactGeometry) {
+  const Scene s = read_scene_file(std::string(CSPACE_DATA_DIR) + "/chain-horn-10.scene");
+  ASSERT_TRUE(s.chain.has_value());
+  std::vector<ChainLink> links;
+  for (const Decimal& l : s.chain->lengths) links.push_back({l.to_double(), 0.0});
+  // The base stays at the channel's mouth (as in OMPL's demo); the joints within 12° of the
+  // start, curled inside the channel.
+  std::vector<double> start;
+  for (const Decimal& d : s.chain->start_degrees) start.push_back(d.to_double() * M_PI / 180);
+  compare_chain("10-link chain in the horn", s, links, start, 12 * M_PI / 180, [](std::mt19937_64&) { return Pose2{{0, 0}, 0}; },
+                test::trials(10000), 13);
+}
+
+TEST(CollisionOracle, WideChainAgreesWithExactGeometry) {
+  const std::vector<ChainLink> links(10, ChainLink{0.3, 0.05});
+  std::uniform_real_distribution<double> x(0.5, 9.5), turn(-M_PI, M_PI);
+  compare_chain("10-link chain of 0.05-wide links", oracle_scene(), links, std::vector<double>(10, 0.0), 100 * M_PI / 180,
+                [&](std::mt19937_64& rng) { return Pose2{{x(rng), x(rng)}, turn(rng)}; }, test::trials(10000), 17);
 }
 
 }  // namespace

@@ -11,6 +11,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace cspace {
@@ -28,6 +29,11 @@ struct ChainPose {
   Pose2 base;                 ///< position and heading of the chain's base
   std::vector<double> joints; ///< radians, one per link
 };
+
+/// Where each link of a chain at `pose` lies: its two ends, base first (link i from ends[i].first
+/// to ends[i].second), computed as the collision world places the links. InvalidArgument when
+/// the joint count is not the link count.
+CSPACE_EXPORT std::vector<std::pair<Point2, Point2>> chain_link_ends(const std::vector<ChainLink>& links, const ChainPose& pose);
 
 /// A planar robot prepared for collision checks. Rigid: its outline (body frame, reference
 /// point at the origin) split into convex pieces (CGAL's approximate convex partition,

@@ -27,6 +27,7 @@
 #include <cmath>
 #include <limits>
 #include <list>
+#include <utility>
 
 namespace cspace {
 namespace {
@@ -172,22 +173,65 @@ fcl::Transform3<double> transform_of(const Eigen::Matrix2d& turn, const Point2& 
 // between threads).
 class Part : public Object {
  public:
-  Part(const std::shared_ptr<Geometry>& geometry, const fcl::Transform3<double>& where, Point2 lo, Point2 hi, double half_height)
-      : Object(std::shared_ptr<Geometry>()) {
+  // `ring`: the part's vertices in the world, counter-clockwise (two for a segment).
+  Part(const std::shared_ptr<Geometry>& geometry, const fcl::Transform3<double>& where, std::vector<Point2> ring,
+       double half_height)
+      : Object(std::shared_ptr<Geometry>()), ring_(std::move(ring)) {
     cgeom = geometry;
     cgeom_const = geometry;
     t = where;
     user_data = nullptr;
+    Point2 lo = ring_.front(), hi = lo;
+    for (const Point2& p : ring_) {
+      lo = lo.cwiseMin(p);
+      hi = hi.cwiseMax(p);
+    }
     const double pad = 1e-12 * std::max({1.0, lo.cwiseAbs().maxCoeff(), hi.cwiseAbs().maxCoeff()});
     aabb.min_ = fcl::Vector3<double>(lo.x() - pad, lo.y() - pad, -half_height);
     aabb.max_ = fcl::Vector3<double>(hi.x() + pad, hi.y() + pad, half_height);
   }
+  const std::vector<Point2>& ring() const { return ring_; }
+
+ private:
+  std::vector<Point2> ring_;
 };
+
+double point_segment_distance(const Point2& p, const Point2& a, const Point2& b) {
+  const Point2 ab = b - a;
+  const double length2 = ab.squaredNorm();
+  const double t = length2 > 0 ? std::clamp((p - a).dot(ab) / length2, 0.0, 1.0) : 0.0;
+  return (a + ab * t - p).norm();
+}
+
+double cross(const Point2& a, const Point2& b) { return a.x() * b.y() - a.y() * b.x(); }
+
+// The distance between two convex polygons (or segments: two vertices) in the plane that do
+// not overlap, from their vertices in doubles: between disjoint convex sets it is attained
+// from a vertex of one to an edge of the other. Two edges that cross give 0.
+//
+// Why not FCL's GJK: on prisms and boxes FCL 0.7's independent GJK stops early on some poses
+// (when a support point repeats) and returns more than the distance, by up to 5 % in the
+// oracle test (0.6876 for 0.6521), and an overestimate would let a certified motion step into
+// an obstacle. The libccd solver is worse (FCL issue 508).
+double ring_distance(const std::vector<Point2>& a, const std::vector<Point2>& b) {
+  double least = std::numeric_limits<double>::infinity();
+  const std::size_t na = a.size() == 2 ? 1 : a.size(), nb = b.size() == 2 ? 1 : b.size();
+  for (std::size_t i = 0; i < na; ++i) {
+    const Point2 &p = a[i], &q = a[(i + 1) % a.size()];
+    for (std::size_t j = 0; j < nb; ++j) {
+      const Point2 &r = b[j], &s = b[(j + 1) % b.size()];
+      const double o1 = cross(q - p, r - p), o2 = cross(q - p, s - p), o3 = cross(s - r, p - r), o4 = cross(s - r, q - r);
+      if (((o1 > 0 && o2 < 0) || (o1 < 0 && o2 > 0)) && ((o3 > 0 && o4 < 0) || (o3 < 0 && o4 > 0))) return 0.0;
+      least = std::min({least, point_segment_distance(p, r, s), point_segment_distance(q, r, s),
+                        point_segment_distance(r, p, q), point_segment_distance(s, p, q)});
+    }
+  }
+  return least;
+}
 
 // A chain's links placed for one pose: each link's part and its four corners in the plane.
 struct PlacedChain {
-  std::vector<Part> links;
-  std::vector<std::array<Point2, 4>> corners;
+  std::vector<Part> links;  // each with its outline: two ends for a segment, four corners otherwise
 };
 
 }  // namespace
@@ -283,17 +327,28 @@ double CollisionRobot::radius() const { return impl_->radius; }
 struct CollisionWorld::Impl {
   std::vector<std::unique_ptr<Object>> objects;
   std::vector<Tag> tags;  // by object
+  std::vector<std::vector<Point2>> rings;  // by object: its outline in the plane, for distances
   fcl::DynamicAABBTreeCollisionManager<double> manager;
   double half_height = 1.0;
   std::optional<Box2> bounds;     // a robot point outside or on it hits "bounds"
   std::optional<Box2> enclosed;   // the box the enclosure walls fill: beyond it hits "enclosure"
 
-  void add(std::shared_ptr<Geometry> geometry, const fcl::Transform3<double>& where, Tag tag) {
+  void add(std::shared_ptr<Geometry> geometry, const fcl::Transform3<double>& where, Tag tag, std::vector<Point2> ring) {
     auto object = std::make_unique<Object>(std::move(geometry), where);
     tags.push_back(std::move(tag));
+    rings.push_back(std::move(ring));
     objects.push_back(std::move(object));
   }
-  void add_piece(const std::vector<Point2>& ring, const Tag& tag) { add(prism(ring, half_height), fcl::Transform3<double>::Identity(), tag); }
+  void add_piece(const std::vector<Point2>& ring, const Tag& tag) {
+    add(prism(ring, half_height), fcl::Transform3<double>::Identity(), tag, ring);
+  }
+  // An axis-parallel box from lo to hi, as an FCL box.
+  void add_box(const Point2& lo, const Point2& hi, const Tag& tag) {
+    fcl::Transform3<double> where = fcl::Transform3<double>::Identity();
+    where.translation() = fcl::Vector3<double>((lo.x() + hi.x()) / 2, (lo.y() + hi.y()) / 2, 0);
+    add(std::make_shared<fcl::Box<double>>(hi.x() - lo.x(), hi.y() - lo.y(), 2 * half_height), where, tag,
+        {lo, {hi.x(), lo.y()}, hi, {lo.x(), hi.y()}});
+  }
 
   // Objects store their index in the tag table as user data (set once all are added, since the
   // vectors may move while growing).
@@ -324,7 +379,7 @@ struct CollisionWorld::Impl {
   // the obstacle or wall the part overlaps or touches, if any;
   std::optional<CollisionHit> obstacle_hit(Object& part) const;
   // `out` lowered to the part's distance to the nearest obstacle or wall, when nearer.
-  void lower_to_nearest(Object& part, Clearance& out) const;
+  void lower_to_nearest(Part& part, Clearance& out) const;
   // A chain's placed links against the walls, the obstacles and each other; its clearance.
   CollisionHit chain_hit(PlacedChain& chain) const;
   Clearance chain_clearance(PlacedChain& chain) const;
@@ -341,10 +396,7 @@ CollisionWorld::CollisionWorld(const Scene& scene) : impl_(std::make_unique<Impl
     const Tag tag{i, o.name};
     if (o.shape.holes.empty() && is_axis_rectangle(o.shape.outer)) {
       const ExactBox2 b = bounding_box(o.shape.outer);
-      const Point2 lo = b.min.approx(), hi = b.max.approx();
-      fcl::Transform3<double> where = fcl::Transform3<double>::Identity();
-      where.translation() = fcl::Vector3<double>((lo.x() + hi.x()) / 2, (lo.y() + hi.y()) / 2, 0);
-      impl_->add(std::make_shared<fcl::Box<double>>(hi.x() - lo.x(), hi.y() - lo.y(), 2 * impl_->half_height), where, tag);
+      impl_->add_box(b.min.approx(), b.max.approx(), tag);
       continue;
     }
     for (const CPolygon& piece : convex_pieces(detail::to_cgal(o.shape))) impl_->add_piece(doubles(piece), tag);
@@ -355,16 +407,11 @@ CollisionWorld::CollisionWorld(const Scene& scene) : impl_(std::make_unique<Impl
   if (scene.bounds) {
     const Point2 lo = scene.bounds->min.approx(), hi = scene.bounds->max.approx();
     impl_->bounds = Box2{lo, hi};
-    const double w = hi.x() - lo.x(), h = hi.y() - lo.y();
-    auto wall = [&](double cx, double cy, double sx, double sy) {
-      fcl::Transform3<double> where = fcl::Transform3<double>::Identity();
-      where.translation() = fcl::Vector3<double>(cx, cy, 0);
-      impl_->add(std::make_shared<fcl::Box<double>>(sx, sy, 2 * impl_->half_height), where, Tag{std::nullopt, "bounds"});
-    };
-    wall(lo.x() - margin / 2, (lo.y() + hi.y()) / 2, margin, h + 2 * margin);  // left
-    wall(hi.x() + margin / 2, (lo.y() + hi.y()) / 2, margin, h + 2 * margin);  // right
-    wall((lo.x() + hi.x()) / 2, lo.y() - margin / 2, w, margin);               // below
-    wall((lo.x() + hi.x()) / 2, hi.y() + margin / 2, w, margin);               // above
+    const Tag wall{std::nullopt, "bounds"};
+    impl_->add_box({lo.x() - margin, lo.y() - margin}, {lo.x(), hi.y() + margin}, wall);  // left
+    impl_->add_box({hi.x(), lo.y() - margin}, {hi.x() + margin, hi.y() + margin}, wall);  // right
+    impl_->add_box({lo.x(), lo.y() - margin}, {hi.x(), lo.y()}, wall);                    // below
+    impl_->add_box({lo.x(), hi.y()}, {hi.x(), hi.y() + margin}, wall);                    // above
   }
   if (!scene.enclosures.empty()) {
     std::vector<Region> inside;
@@ -406,21 +453,23 @@ bool collide_callback(Object* a, Object* b, void* data) {
   return false;
 }
 
+// The nearest obstacle piece to one robot part: FCL's broadphase offers the pieces by the
+// distance of their boxes, the distance itself is measured in the plane (ring_distance).
 struct DistanceData {
-  fcl::DistanceRequest<double> request;
-  const Object* robot_piece = nullptr;
+  const std::vector<std::vector<Point2>>* rings = nullptr;
+  const Part* part = nullptr;
   double best = std::numeric_limits<double>::infinity();
   const Object* nearest = nullptr;
 };
 
 bool distance_callback(Object* a, Object* b, void* data, double& dist) {
   auto* d = static_cast<DistanceData*>(data);
-  fcl::DistanceResult<double> result;
-  fcl::distance(a, b, d->request, result);
-  const double r = std::max(0.0, result.min_distance);
+  const Object* other = a == d->part ? b : a;
+  const std::size_t index = reinterpret_cast<std::size_t>(other->getUserData()) - 1;
+  const double r = ring_distance(d->part->ring(), (*d->rings)[index]);
   if (r < d->best) {
     d->best = r;
-    d->nearest = a == d->robot_piece ? b : a;
+    d->nearest = other;
   }
   dist = d->best;
   return d->best <= 0;  // touching or overlapping: nothing is nearer
@@ -459,11 +508,10 @@ std::optional<CollisionHit> CollisionWorld::Impl::obstacle_hit(Object& part) con
   return CollisionHit{true, tag.obstacle, tag.what};
 }
 
-void CollisionWorld::Impl::lower_to_nearest(Object& part, Clearance& out) const {
+void CollisionWorld::Impl::lower_to_nearest(Part& part, Clearance& out) const {
   DistanceData data;
-  data.request.gjk_solver_type = fcl::GST_INDEP;  // libccd's box-box distance is wrong (FCL issue 508)
-  data.request.distance_tolerance = 1e-12;
-  data.robot_piece = &part;
+  data.rings = &rings;
+  data.part = &part;
   manager.distance(&part, &data, distance_callback);
   if (data.nearest && data.best < out.distance) {
     const Tag& tag = tag_of(data.nearest);
@@ -477,29 +525,37 @@ Clearance unbounded() { return {std::numeric_limits<double>::infinity(), std::nu
 
 }  // namespace
 
+namespace {
+
+// A rigid robot's convex pieces placed at a pose.
+std::vector<Part> placed_pieces(const CollisionRobot::Impl& r, const Pose2& pose) {
+  const Eigen::Matrix2d turn = turn_matrix(pose.theta);
+  const fcl::Transform3<double> where = transform_of(turn, pose.position);
+  std::vector<Part> out;
+  out.reserve(r.pieces.size());
+  for (std::size_t k = 0; k < r.pieces.size(); ++k) {
+    std::vector<Point2> ring;
+    ring.reserve(r.rings[k].size());
+    for (const Point2& v : r.rings[k]) ring.push_back(turn * v + pose.position);
+    out.emplace_back(r.pieces[k], where, std::move(ring), r.half_height);
+  }
+  return out;
+}
+
+}  // namespace
+
 CollisionHit CollisionWorld::collides(const CollisionRobot& robot, const Pose2& pose) const {
   require_rigid(robot);
-  const CollisionRobot::Impl& r = robot.impl();
-  const Eigen::Matrix2d turn = turn_matrix(pose.theta);
-  // Every vertex against the walls first (they may be too thin for FCL to report), keeping
-  // each piece's placed box for the broadphase.
-  std::vector<std::pair<Point2, Point2>> boxes(r.rings.size());
-  const bool walls = impl_->bounds || impl_->enclosed;
-  for (std::size_t k = 0; k < r.rings.size(); ++k) {
-    Point2 lo = Point2::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
-    for (const Point2& v : r.rings[k]) {
-      const Point2 p = turn * v + pose.position;
-      if (walls) {
+  std::vector<Part> parts = placed_pieces(robot.impl(), pose);
+  // Every vertex against the walls first (they may be too thin for FCL to report).
+  if (impl_->bounds || impl_->enclosed) {
+    for (const Part& part : parts) {
+      for (const Point2& p : part.ring()) {
         if (auto hit = impl_->wall_hit(p)) return *hit;
       }
-      lo = lo.cwiseMin(p);
-      hi = hi.cwiseMax(p);
     }
-    boxes[k] = {lo, hi};
   }
-  const fcl::Transform3<double> where = transform_of(turn, pose.position);
-  for (std::size_t k = 0; k < r.pieces.size(); ++k) {
-    Part part(r.pieces[k], where, boxes[k].first, boxes[k].second, r.half_height);
+  for (Part& part : parts) {
     if (auto hit = impl_->obstacle_hit(part)) return *hit;
   }
   return {};
@@ -514,24 +570,29 @@ std::vector<bool> CollisionWorld::collides(const CollisionRobot& robot, const st
 
 Clearance CollisionWorld::clearance(const CollisionRobot& robot, const Pose2& pose) const {
   if (const CollisionHit hit = collides(robot, pose); hit.colliding) return {0.0, hit.obstacle, hit.what};
-  const CollisionRobot::Impl& r = robot.impl();
-  const Eigen::Matrix2d turn = turn_matrix(pose.theta);
-  const fcl::Transform3<double> where = transform_of(turn, pose.position);
   Clearance out = unbounded();
-  for (std::size_t k = 0; k < r.pieces.size(); ++k) {
-    Point2 lo = Point2::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
-    for (const Point2& v : r.rings[k]) {
-      const Point2 p = turn * v + pose.position;
-      lo = lo.cwiseMin(p);
-      hi = hi.cwiseMax(p);
-    }
-    Part part(r.pieces[k], where, lo, hi, r.half_height);
-    impl_->lower_to_nearest(part, out);
-  }
+  for (Part& part : placed_pieces(robot.impl(), pose)) impl_->lower_to_nearest(part, out);
   return out;
 }
 
 // --- chains ------------------------------------------------------------------------------
+
+std::vector<std::pair<Point2, Point2>> chain_link_ends(const std::vector<ChainLink>& links, const ChainPose& pose) {
+  if (pose.joints.size() != links.size()) {
+    throw InvalidArgument("the chain has " + std::to_string(links.size()) + " links but the pose gives " +
+                          std::to_string(pose.joints.size()) + " joint angles");
+  }
+  std::vector<std::pair<Point2, Point2>> out;
+  Point2 at = pose.base.position;
+  double heading = pose.base.theta;
+  for (std::size_t i = 0; i < links.size(); ++i) {
+    heading += pose.joints[i];
+    const Point2 end = at + turn_matrix(heading).col(0) * links[i].length;
+    out.emplace_back(at, end);
+    at = end;
+  }
+  return out;
+}
 
 namespace {
 
@@ -550,7 +611,6 @@ PlacedChain placed_links(const CollisionRobot& robot, const ChainPose& pose) {
   }
   PlacedChain out;
   out.links.reserve(links.size());
-  out.corners.reserve(links.size());
   Point2 at = pose.base.position;
   double heading = pose.base.theta;
   for (std::size_t i = 0; i < links.size(); ++i) {
@@ -558,30 +618,23 @@ PlacedChain placed_links(const CollisionRobot& robot, const ChainPose& pose) {
     const Eigen::Matrix2d turn = turn_matrix(heading);
     const Point2 along = turn.col(0) * links[i].length, across = turn.col(1) * (links[i].width / 2);
     const Point2 end = at + along;
-    out.corners.push_back({at - across, at + across, end + across, end - across});
-    Point2 lo = out.corners.back()[0], hi = lo;
-    for (const Point2& c : out.corners.back()) {
-      lo = lo.cwiseMin(c);
-      hi = hi.cwiseMax(c);
+    std::vector<Point2> ring;
+    if (links[i].width > 0) {
+      ring = {at - across, end - across, end + across, at + across};
+    } else {
+      ring = {at, end};
     }
-    out.links.emplace_back(robot.impl().pieces[i], transform_of(turn, at + along / 2), lo, hi, robot.impl().half_height);
+    out.links.emplace_back(robot.impl().pieces[i], transform_of(turn, at + along / 2), std::move(ring), robot.impl().half_height);
     at = end;
   }
   return out;
 }
 
-// The least distance between links that do not share a joint (0 when two meet).
+// The least distance between links that do not share a joint (0 when two meet), in the plane.
 double self_distance(const std::vector<Part>& links) {
-  fcl::DistanceRequest<double> request;
-  request.gjk_solver_type = fcl::GST_INDEP;
-  request.distance_tolerance = 1e-12;
   double least = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < links.size(); ++i) {
-    for (std::size_t j = i + 2; j < links.size(); ++j) {
-      fcl::DistanceResult<double> result;
-      fcl::distance(&links[i], &links[j], request, result);
-      least = std::min(least, std::max(0.0, result.min_distance));
-    }
+    for (std::size_t j = i + 2; j < links.size(); ++j) least = std::min(least, ring_distance(links[i].ring(), links[j].ring()));
   }
   return least;
 }
@@ -592,8 +645,8 @@ CollisionHit CollisionWorld::Impl::chain_hit(PlacedChain& chain) const {
   // The walls first (every link corner strictly inside the bounds), then the obstacles, then
   // the links against each other.
   if (bounds || enclosed) {
-    for (const auto& corners : chain.corners) {
-      for (const Point2& c : corners) {
+    for (const Part& link : chain.links) {
+      for (const Point2& c : link.ring()) {
         if (auto hit = wall_hit(c)) return *hit;
       }
     }
