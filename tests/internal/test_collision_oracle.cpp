@@ -12,6 +12,8 @@
 #include "detail/cgal.hpp"
 #include "trials.hpp"
 
+#include <fcl/geometry/shape/box.h>
+#include <fcl/narrowphase/distance.h>
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
@@ -146,6 +148,30 @@ void compare(const char* kind, const Scene& scene, const CollisionRobot& robot, 
   EXPECT_GT(free, poses / 10);
 }
 
+// Why the world measures distances itself: FCL 0.7's default solver (libccd) gets the distance
+// of two unit boxes 4 apart along y wrong (FCL issue 508: 3.16); the independent GJK solver
+// gets this case right (though not every pose: see ring_distance in the world), and the world,
+// which measures in the plane, too.
+TEST(CollisionOracle, FclIssue508) {
+  auto box = std::make_shared<fcl::Box<double>>(1, 1, 1);
+  fcl::Transform3<double> there = fcl::Transform3<double>::Identity();
+  there.translation() = fcl::Vector3<double>(0, 4, 0);
+  const fcl::CollisionObject<double> a(box), b(box, there);
+  auto solve = [&](fcl::GJKSolverType type) {
+    fcl::DistanceRequest<double> request;
+    request.gjk_solver_type = type;
+    fcl::DistanceResult<double> result;
+    fcl::distance(&a, &b, request, result);
+    return result.min_distance;
+  };
+  const double libccd = solve(fcl::GST_LIBCCD), indep = solve(fcl::GST_INDEP);
+  std::printf("two unit boxes 4 apart along y: libccd %.17g, independent GJK %.17g, exact 3\n", libccd, indep);
+  EXPECT_GT(std::fabs(libccd - 3.0), 1e-3);
+  EXPECT_NEAR(indep, 3.0, 1e-9);
+  const CollisionWorld world(parse_scene("rect A -0.5 -0.5 1 1\n"));
+  EXPECT_NEAR(world.clearance(CollisionRobot::box(1, 1), Pose2{{0, 4}, 0}).distance, 3.0, 1e-12);
+}
+
 // env2 of the write-up plus a non-convex obstacle and one with a hole.
 Scene oracle_scene() {
   return parse_scene(
@@ -199,30 +225,67 @@ std::vector<ExactObstacle> exact_obstacles(const Scene& scene) {
   return out;
 }
 
-// A segment link against one obstacle, exactly: it collides when it meets an edge or lies
-// inside; the verdict is near (not compared) when an end of either segment of a crossing lies
-// within kNear of the other, since only then can a move of kNear undo or make the crossing.
-// Obstacles whose box lies farther than the nearest distance so far (plus a margin far above
-// rounding) are skipped: they can neither meet the link nor be nearest.
-void segment_against(const detail::CSegment& s, const std::array<Point2, 2>& ends, const ExactObstacle& o, Exact& e,
-                     double& nearest) {
-  const Point2 lo = ends[0].cwiseMin(ends[1]), hi = ends[0].cwiseMax(ends[1]);
-  const double gap = std::max({o.lo.x() - hi.x(), lo.x() - o.hi.x(), o.lo.y() - hi.y(), lo.y() - o.hi.y(), 0.0});
-  if (gap > nearest + 1e-6) return;
-  bool meets = false;
-  double ends_apart = HUGE_VAL;  // least distance of a segment end to the other shape's segments
-  double apart = HUGE_VAL;
-  for (const auto& edge : o.edges) {
-    if (CGAL::do_intersect(s, edge)) meets = true;
-    ends_apart = std::min({ends_apart, distance(s.source(), edge), distance(s.target(), edge), distance(edge.source(), s)});
-    apart = std::min(apart, distance(s, edge));
+// A link's outline placed in doubles, read exactly: two ends for a segment, four corners for a
+// wide link (counter-clockwise).
+struct ExactLink {
+  std::vector<Point2> points;
+  std::vector<detail::CSegment> edges;
+  detail::CPolygon polygon;  // wide links only
+  Point2 lo, hi;
+};
+
+ExactLink exact_link(const std::vector<Point2>& points) {
+  ExactLink l;
+  l.points = points;
+  std::vector<detail::CPoint> exact;
+  for (const Point2& p : points) exact.push_back(detail::to_cgal(ExactPoint2{Decimal::from_double(p.x()), Decimal::from_double(p.y())}));
+  const std::size_t edges = points.size() == 2 ? 1 : points.size();
+  for (std::size_t i = 0; i < edges; ++i) l.edges.emplace_back(exact[i], exact[(i + 1) % exact.size()]);
+  if (points.size() > 2) l.polygon = detail::CPolygon(exact.begin(), exact.end());
+  l.lo = l.hi = points[0];
+  for (const Point2& p : points) {
+    l.lo = l.lo.cwiseMin(p);
+    l.hi = l.hi.cwiseMax(p);
   }
-  if (meets || detail::bounded_side(o.shape, s.source()) == CGAL::ON_BOUNDED_SIDE) {
+  return l;
+}
+
+double box_gap(const Point2& alo, const Point2& ahi, const Point2& blo, const Point2& bhi) {
+  return std::max({blo.x() - ahi.x(), alo.x() - bhi.x(), blo.y() - ahi.y(), alo.y() - bhi.y(), 0.0});
+}
+
+// Two closed shapes given by their edges, exactly: they meet when two edges meet or one lies
+// inside the other (`inside`); the verdict is near (not compared) when an end of an edge lies
+// within kNear of an edge of the other, since only then can a move of kNear make or undo a
+// contact. `apart` gets their distance when they do not meet.
+void relate_edges(const std::vector<detail::CSegment>& a, const std::vector<detail::CSegment>& b, bool inside, Exact& e,
+                  double& apart) {
+  bool meets = inside;
+  double ends = HUGE_VAL;
+  double least = HUGE_VAL;
+  for (const auto& p : a) {
+    for (const auto& q : b) {
+      if (CGAL::do_intersect(p, q)) meets = true;
+      ends = std::min({ends, distance(p.source(), q), distance(p.target(), q), distance(q.source(), p), distance(q.target(), p)});
+      least = std::min(least, distance(p, q));
+    }
+  }
+  if (ends <= kNear) e.near = true;
+  if (meets) {
     e.colliding = true;
-    if (ends_apart <= kNear) e.near = true;
     return;
   }
-  nearest = std::min(nearest, apart);
+  apart = std::min(apart, least);
+}
+
+// A link against one obstacle. Obstacles whose box lies farther than the nearest distance so
+// far (plus a margin far above rounding) are skipped: they can neither meet the link nor be
+// nearest.
+void link_against(const ExactLink& l, const ExactObstacle& o, Exact& e, double& nearest) {
+  if (box_gap(l.lo, l.hi, o.lo, o.hi) > nearest + 1e-6) return;
+  const bool inside = detail::bounded_side(o.shape, l.edges[0].source()) == CGAL::ON_BOUNDED_SIDE ||
+                      (l.points.size() > 2 && l.polygon.bounded_side(o.edges[0].source()) == CGAL::ON_BOUNDED_SIDE);
+  relate_edges(l.edges, o.edges, inside, e, nearest);
 }
 
 void point_in_bounds(const Scene& scene, const Point2& p, Exact& e, double& nearest) {
@@ -235,82 +298,43 @@ void point_in_bounds(const Scene& scene, const Point2& p, Exact& e, double& near
 }
 
 // The chain placed in doubles the plain way (each link from the previous one's end along the
-// summed heading), read exactly: segments for width-0 links, rectangles otherwise.
-struct PlacedChain {
-  std::vector<std::array<Point2, 2>> ends;
-  std::vector<Polygon> outlines;  // wide links only
-};
-
-PlacedChain place(const std::vector<ChainLink>& links, const ChainPose& pose) {
-  PlacedChain out;
+// summed heading): segments for width-0 links, rectangles otherwise.
+std::vector<ExactLink> place(const std::vector<ChainLink>& links, const ChainPose& pose) {
+  std::vector<ExactLink> out;
   Point2 at = pose.base.position;
   double heading = pose.base.theta;
   for (std::size_t i = 0; i < links.size(); ++i) {
     heading += pose.joints[i];
     const Point2 d(std::cos(heading), std::sin(heading));
     const Point2 end = at + d * links[i].length;
-    out.ends.push_back({at, end});
     if (links[i].width > 0) {
       const Point2 n = Point2(-d.y(), d.x()) * (links[i].width / 2);
-      Polygon p;
-      for (const Point2& c : {Point2(at - n), Point2(end - n), Point2(end + n), Point2(at + n)}) {
-        p.vertices.push_back({Decimal::from_double(c.x()), Decimal::from_double(c.y())});
-      }
-      out.outlines.push_back(p);
+      out.push_back(exact_link({at - n, end - n, end + n, at + n}));
+    } else {
+      out.push_back(exact_link({at, end}));
     }
     at = end;
   }
   return out;
 }
 
-detail::CSegment exact_segment(const std::array<Point2, 2>& ends) {
-  auto point = [](const Point2& p) { return detail::to_cgal(ExactPoint2{Decimal::from_double(p.x()), Decimal::from_double(p.y())}); };
-  return {point(ends[0]), point(ends[1])};
-}
-
-Exact exact_chain_answer(const Scene& scene, const std::vector<ExactObstacle>& obstacles, const std::vector<ChainLink>& links,
-                         const PlacedChain& c) {
+Exact exact_chain_answer(const Scene& scene, const std::vector<ExactObstacle>& obstacles, const std::vector<ExactLink>& links) {
   Exact e;
   double nearest = HUGE_VAL;
-  const bool wide = !c.outlines.empty();
-  std::vector<detail::CSegment> segments;
-  for (std::size_t i = 0; i < links.size(); ++i) {
-    if (wide) {
-      const Exact l = exact_answer(scene, c.outlines[i]);
-      e.colliding = e.colliding || l.colliding;
-      e.near = e.near || l.near;
-      if (!l.colliding) nearest = std::min(nearest, l.distance);
-      continue;
-    }
-    segments.push_back(exact_segment(c.ends[i]));
-    for (const ExactObstacle& o : obstacles) segment_against(segments.back(), c.ends[i], o, e, nearest);
-    for (const Point2& p : c.ends[i]) point_in_bounds(scene, p, e, nearest);
+  for (const ExactLink& l : links) {
+    for (const ExactObstacle& o : obstacles) link_against(l, o, e, nearest);
+    for (const Point2& p : l.points) point_in_bounds(scene, p, e, nearest);
   }
-  // Links that do not share a joint.
+  // Links that do not share a joint (their distance is not part of the clearance).
   for (std::size_t i = 0; i < links.size(); ++i) {
     for (std::size_t j = i + 2; j < links.size(); ++j) {
-      if (wide) {
-        const Region a{c.outlines[i]}, b{c.outlines[j]};
-        const Relation rel = relate(a, b);
-        if (rel.contact != Contact::disjoint) e.colliding = true;
-        if (rel.contact == Contact::touching) e.near = true;
-        if (rel.contact == Contact::overlapping) {
-          const Region common = a.intersected(b);
-          if (common.area() / perimeter(common) <= kNear) e.near = true;
-        }
-        if (rel.contact == Contact::disjoint) {
-          double d = HUGE_VAL;
-          for (const auto& p : segments_of(c.outlines[i])) {
-            for (const auto& q : segments_of(c.outlines[j])) d = std::min(d, distance(p, q));
-          }
-          if (d <= kNear) e.near = true;
-        }
-        continue;
-      }
-      const detail::CSegment &a = segments[i], &b = segments[j];
-      const double ends = std::min({distance(a.source(), b), distance(a.target(), b), distance(b.source(), a), distance(b.target(), a)});
-      if (CGAL::do_intersect(a, b)) e.colliding = true;
-      if (ends <= kNear || distance(a, b) <= kNear) e.near = true;
+      const ExactLink &a = links[i], &b = links[j];
+      if (box_gap(a.lo, a.hi, b.lo, b.hi) > 1e-6) continue;
+      const bool inside = (a.points.size() > 2 && a.polygon.bounded_side(b.edges[0].source()) == CGAL::ON_BOUNDED_SIDE) ||
+                          (b.points.size() > 2 && b.polygon.bounded_side(a.edges[0].source()) == CGAL::ON_BOUNDED_SIDE);
+      double self = HUGE_VAL;
+      relate_edges(a.edges, b.edges, inside, e, self);
+      if (self <= kNear) e.near = true;
     }
   }
   e.distance = nearest;
@@ -331,7 +355,7 @@ void compare_chain(const char* kind, const Scene& scene, const std::vector<Chain
   for (int i = 0; i < poses; ++i) {
     ChainPose pose{base(rng), std::vector<double>(links.size())};
     for (std::size_t k = 0; k < links.size(); ++k) pose.joints[k] = middle[k] + joint(rng);
-    const Exact e = exact_chain_answer(scene, obstacles, links, place(links, pose));
+    const Exact e = exact_chain_answer(scene, obstacles, place(links, pose));
     if (e.near) {
       ++near;
       continue;
@@ -359,11 +383,11 @@ TEST(CollisionOracle, SegmentChainInTheHornAgreesWithExactGeometry) {
   ASSERT_TRUE(s.chain.has_value());
   std::vector<ChainLink> links;
   for (const Decimal& l : s.chain->lengths) links.push_back({l.to_double(), 0.0});
-  // The base stays at the channel's mouth (as in OMPL's demo); the joints within 12° of the
+  // The base stays at the channel's mouth (as in OMPL's demo); the joints within 20° of the
   // start, curled inside the channel.
   std::vector<double> start;
   for (const Decimal& d : s.chain->start_degrees) start.push_back(d.to_double() * M_PI / 180);
-  compare_chain("10-link chain in the horn", s, links, start, 12 * M_PI / 180, [](std::mt19937_64&) { return Pose2{{0, 0}, 0}; },
+  compare_chain("10-link chain in the horn", s, links, start, 20 * M_PI / 180, [](std::mt19937_64&) { return Pose2{{0, 0}, 0}; },
                 test::trials(10000), 13);
 }
 
