@@ -21,7 +21,10 @@ add_executable(bench_validate bench_validate.cpp)
 target_link_libraries(bench_validate PRIVATE cspace::cspace benchmark::benchmark)
 cspace_set_warnings(bench_validate)
 
+# FCL's own box-box collide is the floor the collision figures are measured against.
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(fcl 0.7 REQUIRED)
 add_executable(bench_collision bench_collision.cpp)
-target_link_libraries(bench_collision PRIVATE cspace::cspace benchmark::benchmark)
+target_link_libraries(bench_collision PRIVATE cspace::cspace benchmark::benchmark fcl)
 target_compile_definitions(bench_collision PRIVATE CSPACE_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 cspace_set_warnings(bench_collision)

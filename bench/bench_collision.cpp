@@ -6,8 +6,12 @@
 #include <cspace/scene_io.hpp>
 
 #include <benchmark/benchmark.h>
+#include <fcl/geometry/shape/box.h>
+#include <fcl/narrowphase/collision.h>
 
 #include <array>
+#include <Eigen/Geometry>
+
 #include <cmath>
 #include <random>
 #include <string>
@@ -23,6 +27,33 @@ std::vector<Pose2> random_poses(std::size_t n, double lo, double hi, std::uint64
   for (std::size_t i = 0; i < n; ++i) out.push_back({{c(rng), c(rng)}, t(rng)});
   return out;
 }
+
+// The floor: FCL's own box-box collide on two unit boxes, the cheapest narrowphase call a check
+// makes: turned boxes with half of the poses overlapping (0), and boxes apart (1). Other
+// figures are reported as multiples of it.
+void BM_FclBoxBoxFloor(benchmark::State& state) {
+  auto box = std::make_shared<fcl::Box<double>>(1, 1, 1);
+  const fcl::CollisionObject<double> fixed(box);
+  std::vector<fcl::CollisionObject<double>> moving;
+  const bool apart = state.range(0) == 1;
+  for (const Pose2& p : random_poses(256, apart ? 2.0 : -1.5, apart ? 4.0 : 1.5, 9)) {
+    fcl::Transform3<double> t = fcl::Transform3<double>::Identity();
+    t.linear() = Eigen::AngleAxisd(p.theta, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    t.translation() = fcl::Vector3<double>(p.position.x(), p.position.y(), 0);
+    moving.emplace_back(box, t);
+  }
+  const fcl::CollisionRequest<double> request;
+  std::size_t i = 0, hits = 0;
+  for (auto _ : state) {
+    fcl::CollisionResult<double> result;
+    fcl::collide(&fixed, &moving[i++ & 255], request, result);
+    hits += result.isCollision();
+  }
+  state.SetItemsProcessed(state.iterations());
+  state.counters["colliding"] = static_cast<double>(hits) / static_cast<double>(state.iterations());
+  state.SetLabel(apart ? "apart" : "half overlapping");
+}
+BENCHMARK(BM_FclBoxBoxFloor)->Arg(0)->Arg(1);
 
 void BM_BoxEnv2(benchmark::State& state) {
   const CollisionWorld world(read_scene_file(std::string(CSPACE_DATA_DIR) + "/env2.scene"));
@@ -114,6 +145,44 @@ void BM_CertifiedMotionEnv2(benchmark::State& state) {
   state.counters["checks_per_motion"] = static_cast<double>(checks) / static_cast<double>(state.iterations());
 }
 BENCHMARK(BM_CertifiedMotionEnv2);
+
+// Motions of the horn chain from its start to random nearby joint angles (within 10°), certified
+// and discrete (OMPL's resolution, 0.01 of the joint space's extent): checks per motion and
+// motions per second. The certified walk's worst case is a motion that grazes a wall: the
+// clearance, and so the step, shrinks towards it.
+void BM_ChainMotion(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  const bool certified = state.range(1) == 1;
+  const Scene s = read_scene_file(std::string(CSPACE_DATA_DIR) + "/chain-horn-" + std::to_string(n) + ".scene");
+  const CollisionWorld world(s);
+  std::vector<ChainLink> links;
+  std::vector<double> start;
+  for (std::size_t k = 0; k < s.chain->lengths.size(); ++k) {
+    links.push_back({s.chain->lengths[k].to_double(), 0.0});
+    start.push_back(s.chain->start_degrees[k].to_double() * M_PI / 180);
+  }
+  const CollisionRobot chain = CollisionRobot::chain(links);
+  std::mt19937_64 rng(8);
+  std::uniform_real_distribution<double> a(-M_PI / 18, M_PI / 18);
+  std::vector<ChainPose> goals(256, ChainPose{{{0, 0}, 0}, start});
+  for (ChainPose& p : goals) {
+    for (double& q : p.joints) q += a(rng);
+  }
+  const ChainPose from{{{0, 0}, 0}, start};
+  const double resolution = 0.01 * 2 * M_PI * n;  // OMPL: a fraction of the space's extent
+  std::size_t i = 0, checks = 0, valid = 0;
+  for (auto _ : state) {
+    const MotionResult r = world.motion_valid(chain, from, goals[i++ & 255], certified ? MotionCheck::certified : MotionCheck::discrete,
+                                              resolution);
+    checks += r.checks;
+    valid += r.valid;
+  }
+  state.SetItemsProcessed(state.iterations());
+  state.counters["checks_per_motion"] = static_cast<double>(checks) / static_cast<double>(state.iterations());
+  state.counters["valid"] = static_cast<double>(valid) / static_cast<double>(state.iterations());
+  state.SetLabel(certified ? "certified" : "discrete");
+}
+BENCHMARK(BM_ChainMotion)->ArgsProduct({{10, 20}, {0, 1}});
 
 }  // namespace
 

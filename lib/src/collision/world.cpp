@@ -196,11 +196,11 @@ class Part : public Object {
   std::vector<Point2> ring_;
 };
 
-double point_segment_distance(const Point2& p, const Point2& a, const Point2& b) {
+double point_segment_squared(const Point2& p, const Point2& a, const Point2& b) {
   const Point2 ab = b - a;
   const double length2 = ab.squaredNorm();
   const double t = length2 > 0 ? std::clamp((p - a).dot(ab) / length2, 0.0, 1.0) : 0.0;
-  return (a + ab * t - p).norm();
+  return (a + ab * t - p).squaredNorm();
 }
 
 double cross(const Point2& a, const Point2& b) { return a.x() * b.y() - a.y() * b.x(); }
@@ -214,7 +214,7 @@ double cross(const Point2& a, const Point2& b) { return a.x() * b.y() - a.y() * 
 // oracle test (0.6876 for 0.6521), and an overestimate would let a certified motion step into
 // an obstacle. The libccd solver is worse (FCL issue 508).
 double ring_distance(const std::vector<Point2>& a, const std::vector<Point2>& b) {
-  double least = std::numeric_limits<double>::infinity();
+  double least = std::numeric_limits<double>::infinity();  // squared
   const std::size_t na = a.size() == 2 ? 1 : a.size(), nb = b.size() == 2 ? 1 : b.size();
   for (std::size_t i = 0; i < na; ++i) {
     const Point2 &p = a[i], &q = a[(i + 1) % a.size()];
@@ -222,11 +222,11 @@ double ring_distance(const std::vector<Point2>& a, const std::vector<Point2>& b)
       const Point2 &r = b[j], &s = b[(j + 1) % b.size()];
       const double o1 = cross(q - p, r - p), o2 = cross(q - p, s - p), o3 = cross(s - r, p - r), o4 = cross(s - r, q - r);
       if (((o1 > 0 && o2 < 0) || (o1 < 0 && o2 > 0)) && ((o3 > 0 && o4 < 0) || (o3 < 0 && o4 > 0))) return 0.0;
-      least = std::min({least, point_segment_distance(p, r, s), point_segment_distance(q, r, s),
-                        point_segment_distance(r, p, q), point_segment_distance(s, p, q)});
+      least = std::min({least, point_segment_squared(p, r, s), point_segment_squared(q, r, s), point_segment_squared(r, p, q),
+                        point_segment_squared(s, p, q)});
     }
   }
-  return least;
+  return std::sqrt(least);
 }
 
 // A chain's links placed for one pose: each link's part and its four corners in the plane.
@@ -630,14 +630,6 @@ PlacedChain placed_links(const CollisionRobot& robot, const ChainPose& pose) {
   return out;
 }
 
-// The least distance between links that do not share a joint (0 when two meet), in the plane.
-double self_distance(const std::vector<Part>& links) {
-  double least = std::numeric_limits<double>::infinity();
-  for (std::size_t i = 0; i < links.size(); ++i) {
-    for (std::size_t j = i + 2; j < links.size(); ++j) least = std::min(least, ring_distance(links[i].ring(), links[j].ring()));
-  }
-  return least;
-}
 
 }  // namespace
 
@@ -781,9 +773,9 @@ MotionResult CollisionWorld::motion_valid(const CollisionRobot& robot, const Cha
     turns.push_back(std::fabs(turn_between(a.joints[i], b.joints[i])));
     distance += turns.back();
   }
-  // sweep: the largest motion of any point of any link as s goes from 0 to 1. A point of link i
-  // lies within (L_k + … + L_i + w_i / 2) of joint k, and within the same with k = 0 of the base.
-  double sweep = 0;
+  // sweeps[i]: how far any point of link i can move as s goes from 0 to 1. A point of link i lies
+  // within (L_k + … + L_i + w_i / 2) of joint k, and within the same with k = 0 of the base.
+  std::vector<double> sweeps;
   for (std::size_t i = 0; i < links.size(); ++i) {
     double reach = links[i].width / 2, bound = moved;
     for (std::size_t k = i + 1; k-- > 0;) {
@@ -791,27 +783,46 @@ MotionResult CollisionWorld::motion_valid(const CollisionRobot& robot, const Cha
       bound += turns[k] * reach;
     }
     bound += base_turn * reach;
-    sweep = std::max(sweep, bound);
+    sweeps.push_back(bound);
   }
   const std::size_t steps = std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(distance / resolution)));
   return walk(
       mode, steps, [&](double s) { return collides(robot, between(a, b, s)); },
       [&](double s, CollisionHit& hit) {
-        // One placement of the links serves the walls, the obstacles, the clearance and the
-        // self-distance.
+        // One placement of the links serves the walls, the obstacles, the clearances and the
+        // self-distances.
         PlacedChain chain = placed_links(robot, between(a, b, s));
-        const Clearance c = impl_->chain_clearance(chain);
-        if (c.distance <= kTooClose) {
-          hit = {true, c.obstacle, c.what};
+        if (CollisionHit h = impl_->chain_hit(chain); h.colliding) {
+          hit = h;
           return -1.0;
         }
-        // Non-adjacent links: two of them approach each other at most twice as fast as one moves.
-        const double self = self_distance(chain.links);
-        if (self <= kTooClose) {
-          hit = {true, std::nullopt, "links (self-collision)"};
-          return -1.0;
+        // Each link may move as far as its own clearance allows: link i needs clearance_i /
+        // sweeps[i] of s to reach an obstacle; two links that do not share a joint need their
+        // distance over the sum of their sweeps to meet.
+        double step = std::numeric_limits<double>::infinity();
+        for (std::size_t i = 0; i < chain.links.size(); ++i) {
+          Clearance c = unbounded();
+          impl_->lower_to_nearest(chain.links[i], c);
+          if (c.distance <= kTooClose) {
+            hit = {true, c.obstacle, c.what};  // what it is that close to
+            return -1.0;
+          }
+          if (sweeps[i] > 0) step = std::min(step, c.distance / sweeps[i]);
         }
-        return sweep > 0 ? std::min(c.distance / sweep, self / (2 * sweep)) : 2.0;
+        for (std::size_t i = 0; i < chain.links.size(); ++i) {
+          const fcl::AABB<double>& box = chain.links[i].getAABB();
+          for (std::size_t j = i + 2; j < chain.links.size(); ++j) {
+            const double rate = sweeps[i] + sweeps[j];
+            if (rate <= 0 || box.distance(chain.links[j].getAABB()) >= step * rate) continue;  // cannot be nearer
+            const double d = ring_distance(chain.links[i].ring(), chain.links[j].ring());
+            if (d <= kTooClose) {
+              hit = {true, std::nullopt, "links " + std::to_string(i + 1) + " and " + std::to_string(j + 1)};
+              return -1.0;
+            }
+            step = std::min(step, d / rate);
+          }
+        }
+        return std::isfinite(step) ? step : 2.0;
       });
 }
 
