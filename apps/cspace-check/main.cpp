@@ -206,15 +206,23 @@ std::string picture(const Options& o, const Scene& scene, const apps::ChosenRobo
   const Box2 view = extent(scene);
   const int n = o.slice_cells;
   const double w = (view.max.x() - view.min.x()) / n, h = (view.max.y() - view.min.y()) / n;
-  const SvgStyle free_cell{"#d5f5e3", "none", 0.0, 1.0, ""}, hit_cell{"#f5b7b1", "none", 0.0, 1.0, ""};
+  const SvgStyle free_cell{"#d5f5e3", "none", 0.0, 1.0, ""}, hit_cell{"#f5b7b1", "#f5b7b1", 0.6, 1.0, ""};
+  // The view in the free colour, then each row's runs of colliding cells as one rectangle (a
+  // cell per element would make a 120 x 120 slice several megabytes).
+  canvas.polygon(SvgLayer::bounds, {view.min, {view.max.x(), view.min.y()}, view.max, {view.min.x(), view.max.y()}}, {},
+                 free_cell);
   std::size_t colliding = 0;
   for (int j = 0; j < n; ++j) {
-    for (int i = 0; i < n; ++i) {
-      const Point2 c(view.min.x() + (i + 0.5) * w, view.min.y() + (j + 0.5) * h);
-      const bool bad = world.collides(robot, Pose2{c, pose.theta}).colliding;
+    int run = -1;  // first cell of the current colliding run
+    for (int i = 0; i <= n; ++i) {
+      const bool bad = i < n && world.collides(robot, Pose2{{view.min.x() + (i + 0.5) * w, view.min.y() + (j + 0.5) * h}, pose.theta}).colliding;
       colliding += bad;
-      const Point2 lo = c - Point2(w / 2, h / 2), hi = c + Point2(w / 2, h / 2);
-      canvas.polygon(SvgLayer::bounds, {lo, {hi.x(), lo.y()}, hi, {lo.x(), hi.y()}}, {}, bad ? hit_cell : free_cell);
+      if (bad && run < 0) run = i;
+      if (!bad && run >= 0) {
+        const Point2 lo(view.min.x() + run * w, view.min.y() + j * h), hi(view.min.x() + i * w, view.min.y() + (j + 1) * h);
+        canvas.polygon(SvgLayer::bounds, {lo, {hi.x(), lo.y()}, hi, {lo.x(), hi.y()}}, {}, hit_cell);
+        run = -1;
+      }
     }
   }
   canvas.legend(SvgSwatch::area, free_cell, "reference point free (FCL)");
