@@ -9,6 +9,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <optional>
 #include <string>
@@ -87,13 +88,9 @@ inline bool wants_chain(const Scene& scene, const ChainOptions& o, bool rigid_as
 inline ChosenChain choose_chain(const Scene& scene, const ChainOptions& o) {
   ChosenChain out;
   if (!o.links.empty()) {
-    long n = 0;
-    try {
-      std::size_t used = 0;
-      n = std::stol(o.links, &used);
-      if (used != o.links.size()) n = -1;
-    } catch (const std::exception&) {
-      n = -1;
+    long n = -1;
+    if (!o.links.empty() && o.links.size() <= 6 && std::all_of(o.links.begin(), o.links.end(), [](char c) { return c >= '0' && c <= '9'; })) {
+      n = std::stol(o.links);
     }
     if (n < 1 || n > 100000) {
       throw InvalidArgument("--chain: a chain needs a whole number of links from 1 to 100000, got '" + o.links + "'");

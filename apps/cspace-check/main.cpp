@@ -269,6 +269,9 @@ int main(int argc, char** argv) {
 
   return apps::run(app, argc, argv, [&] {
     if (o.slice && o.svg.empty()) throw apps::UsageError("--slice draws a picture: give --svg OUT");
+    if (!o.poses.empty() && (!o.svg.empty() || !o.joints.empty() || o.pose.size() == 3 || o.json)) {
+      throw apps::UsageError("--poses checks every pose of a file; --pose, --joints, --svg and --json are for one pose");
+    }
     const Scene scene = read_scene_file(o.scene);
     const bool rigid_asked = !o.robot.file.empty() || !o.robot.rect.empty();
     if (apps::wants_chain(scene, o.chain, rigid_asked)) {

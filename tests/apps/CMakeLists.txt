@@ -425,6 +425,10 @@ cspace_app_test(check.chain_nan_base --exit 1 --empty-stdout --stderr "--base: '
   -- ${CHECKAPP} ${DATA}/env2.scene --chain 3 --base 1 nan 0)
 cspace_app_test(check.chain_bad_poses --exit 1 --empty-stdout --stderr "horn-10-bad-joints.txt:2:1: error: a pose is 10 joint angles in degrees (one per link), got 3 values"
   -- ${CHECKAPP} ${DATA}/chain-horn-10.scene --poses ${TDATA}/horn-10-bad-joints.txt)
+cspace_app_test(check.chain_not_a_count --exit 1 --empty-stdout --stderr "--chain: a chain needs a whole number of links from 1 to 100000, got '+3'"
+  -- ${CHECKAPP} ${DATA}/env2.scene --chain +3)
+cspace_app_test(check.poses_and_svg --exit 2 --empty-stdout --stderr "--poses checks every pose of a file"
+  -- ${CHECKAPP} ${DATA}/chain-horn-10.scene --poses ${TDATA}/horn-10-joints.txt --svg never.svg)
 cspace_app_test(check.chain_and_rect --exit 2 --empty-stdout --stderr "--chain and --robot/--robot-rect name two robots"
   -- ${CHECKAPP} ${DATA}/env2.scene --chain 3 --robot-rect 1 1)
 cspace_app_test(check.joints_without_chain --exit 2 --empty-stdout --stderr "are for a chain: give --chain N"

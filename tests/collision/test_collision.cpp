@@ -245,6 +245,40 @@ TEST(Collision, BadChainsAndPosesAreRefused) {
   EXPECT_THROW(world.collides(chain, ChainPose{{{5, INFINITY}, 0}, {0, 0}}), InvalidArgument);
   EXPECT_THROW(world.collides(chain, Pose2{{5, 5}, 0}), InvalidArgument);
   EXPECT_THROW(world.collides(CollisionRobot::box(1, 1), ChainPose{{{5, 5}, 0}, {0}}), InvalidArgument);
+  // Two links of 1e308: each finite, their sum not.
+  EXPECT_THROW(CollisionRobot::chain({{1e308, 0}, {1e308, 0}}), InvalidArgument);
+  // A resolution that would take more than 10^7 discrete states is an error, not a stall.
+  const CollisionRobot box = CollisionRobot::box(0.1, 0.1);
+  EXPECT_THROW(world.motion_valid(box, Pose2{{5, 5}, 0}, Pose2{{6, 5}, 0}, MotionCheck::discrete, 1e-9), InvalidArgument);
+}
+
+// A motion that grazes a wall: the certified walk's steps shrink with the clearance, so below
+// 1e-5 of the motion's sweep it refuses the motion (conservatively) instead of taking up to
+// sweep / clearance steps (6e8 at a clearance of 1e-8, before).
+TEST(Collision, CertifiedMotionsGrazingAWallEndInBoundedSteps) {
+  const CollisionWorld world(parse_scene("bounds -20 -20 20 20\nrect A 0 0 10 1\n"));
+  const CollisionRobot link = CollisionRobot::chain({{1, 0}});
+  const CollisionRobot box = CollisionRobot::box(1, 1);
+  for (const double gap : {1e-3, 1e-6, 1e-8}) {
+    const MotionResult c = world.motion_valid(link, ChainPose{{{2, 1 + gap}, 0}, {0}}, ChainPose{{{8, 1 + gap}, 0}, {0}},
+                                              MotionCheck::certified);
+    const MotionResult r = world.motion_valid(box, Pose2{{2, 1.5 + gap}, 0}, Pose2{{8, 1.5 + gap}, 0}, MotionCheck::certified);
+    // 6 units swept: refused below a clearance of 6e-5, walked above it.
+    EXPECT_EQ(c.valid, gap > 6e-5) << gap;
+    EXPECT_EQ(r.valid, gap > 6e-5) << gap;
+    EXPECT_LE(c.checks, 100002u);
+    EXPECT_LE(r.checks, 100002u);
+    if (!c.valid) {
+      EXPECT_EQ(c.hit.what, "A");
+      EXPECT_EQ(r.hit.what, "A");
+    }
+  }
+  // Links that do not move still count when nearer than 1e-9: link 3 lies 5e-10 beside link 1.
+  const CollisionRobot folded = CollisionRobot::chain({{1, 0}, {5e-10, 0}, {1, 0}});
+  const ChainPose pose{{{-10, -10}, 0}, {0, M_PI / 2, M_PI / 2}};
+  const MotionResult still = world.motion_valid(folded, pose, pose, MotionCheck::certified);
+  EXPECT_FALSE(still.valid);
+  EXPECT_EQ(still.hit.what, "links 1 and 3");
 }
 
 }  // namespace

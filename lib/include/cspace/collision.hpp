@@ -94,7 +94,9 @@ enum class MotionCheck {
   discrete,
   /// Certified: from each state, a step no longer than its clearance divided by a bound on how
   /// far any robot point moves per unit of motion, so no collision is missed however thin the
-  /// obstacle. A state closer than 1e-9 to contact counts as colliding.
+  /// obstacle. A state closer than 1e-9 to contact counts as colliding, and so (conservatively)
+  /// does a motion that passes nearer to contact than 1e-5 of how far it sweeps, so a motion
+  /// takes at most 10^5 steps.
   certified,
 };
 
@@ -114,8 +116,10 @@ struct MotionResult {
 /// robot less, so FCL never finds contact along z.
 ///
 /// Queries are const and may run from several threads at once on one world (each uses its own
-/// FCL objects for the robot). Distances use FCL's independent GJK solver (`GST_INDEP`): the
-/// default libccd one gets box–box distance wrong (FCL issue 508).
+/// FCL objects for the robot and never writes shared geometry). Distances are measured in the
+/// plane from the pieces' vertices, with FCL's broadphase choosing the candidates: FCL 0.7's GJK
+/// solvers get box and prism distances wrong (libccd: FCL issue 508; the independent solver
+/// overestimates on some poses), and an overestimate would make certified motions unsafe.
 class CSPACE_EXPORT CollisionWorld {
  public:
   /// The world of `scene` (its obstacles, bounds and enclosures; its robot is not part of it).
@@ -146,14 +150,15 @@ class CSPACE_EXPORT CollisionWorld {
   /// Whether the straight motion from `a` to `b` is free: positions move linearly, the heading
   /// turns the shorter way. `resolution` is the discrete mode's step in the distance
   /// |Δposition| + 0.5 |Δheading| (OMPL's SE(2) metric); the certified mode steps by
-  /// clearance / (|Δposition| + radius · |Δheading|). InvalidArgument unless resolution > 0.
+  /// clearance / (|Δposition| + radius · |Δheading|). InvalidArgument unless resolution > 0, or
+  /// when the discrete mode would need more than 10^7 states.
   MotionResult motion_valid(const CollisionRobot& robot, const Pose2& a, const Pose2& b, MotionCheck mode,
                             double resolution = 0.01) const;
   /// The same for a chain: base as above, every joint the shorter way round (wrap-around, as in
   /// OMPL's kinematic-chain demo); the discrete step is in Σ|Δjoint| + |Δbase| + 0.5 |Δheading|.
   /// The certified step bounds each link point's motion by |Δbase| plus, for the base heading
   /// and every joint before it, the turn times that point's distance from the joint; self-
-  /// collision is certified too (non-adjacent links' distance over twice that bound).
+  /// collision is certified too (non-adjacent links' distance over the sum of their bounds).
   MotionResult motion_valid(const CollisionRobot& robot, const ChainPose& a, const ChainPose& b, MotionCheck mode,
                             double resolution = 0.01) const;
 

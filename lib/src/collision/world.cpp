@@ -302,8 +302,9 @@ CollisionRobot CollisionRobot::chain(const std::vector<ChainLink>& links) {
     if (!(std::isfinite(l.width) && l.width >= 0)) {
       throw InvalidArgument("chain link " + std::to_string(i + 1) + ": the width must be finite and not negative");
     }
-    reach += l.length;
+    reach += l.length + l.width;
   }
+  if (!std::isfinite(reach)) throw InvalidArgument("the chain's total length must be finite");
   impl->radius = reach;
   impl->half_height = std::max(kRobotHalfHeight, 1e3 * reach);
   // A link is a box along its x axis, centred on the link's middle (width 0: a flat box, which
@@ -646,19 +647,26 @@ CollisionHit CollisionWorld::Impl::chain_hit(PlacedChain& chain) const {
   for (Part& part : chain.links) {
     if (auto hit = obstacle_hit(part)) return *hit;
   }
-  // Self-collision between links that do not share a joint.
+  // Self-collision between links that do not share a joint: the pairs whose boxes overlap, found
+  // by sorting the boxes along x and sweeping (n log n plus the overlapping pairs, not n²).
   const fcl::CollisionRequest<double> request;
   std::vector<Part>& parts = chain.links;
-  for (std::size_t i = 0; i < parts.size(); ++i) {
-    for (std::size_t j = i + 2; j < parts.size(); ++j) {
-      if (!parts[i].getAABB().overlap(parts[j].getAABB())) continue;
+  std::vector<std::size_t> order(parts.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return parts[a].getAABB().min_.x() < parts[b].getAABB().min_.x(); });
+  std::optional<std::pair<std::size_t, std::size_t>> first;  // the hit pair with the least indices
+  for (std::size_t u = 0; u < order.size(); ++u) {
+    const fcl::AABB<double>& box = parts[order[u]].getAABB();
+    for (std::size_t v = u + 1; v < order.size() && parts[order[v]].getAABB().min_.x() <= box.max_.x(); ++v) {
+      const std::size_t i = std::min(order[u], order[v]), j = std::max(order[u], order[v]);
+      if (j < i + 2 || !box.overlap(parts[order[v]].getAABB())) continue;
+      if (first && std::pair{i, j} >= *first) continue;
       fcl::CollisionResult<double> result;
       fcl::collide(&parts[i], &parts[j], request, result);
-      if (result.isCollision()) {
-        return {true, std::nullopt, "links " + std::to_string(i + 1) + " and " + std::to_string(j + 1)};
-      }
+      if (result.isCollision()) first = std::pair{i, j};
     }
   }
+  if (first) return {true, std::nullopt, "links " + std::to_string(first->first + 1) + " and " + std::to_string(first->second + 1)};
   return {};
 }
 
@@ -684,6 +692,21 @@ Clearance CollisionWorld::clearance(const CollisionRobot& robot, const ChainPose
 namespace {
 
 constexpr double kTooClose = 1e-9;  // certified mode: closer than this to contact is a collision
+// Certified mode: a step shorter than this fraction of the motion means the motion passes
+// nearer to contact than 1e-5 of how far it sweeps; it is refused (conservatively) rather than
+// walked in ever smaller steps (a motion grazing a wall at 1e-8 took 6e8 checks).
+constexpr double kLeastStep = 1e-5;
+// Discrete mode: more states than this for one motion is a resolution error, not a check.
+constexpr double kMostSteps = 1e7;
+
+std::size_t discrete_steps(double distance, double resolution) {
+  if (!(resolution > 0) || !std::isfinite(resolution)) throw InvalidArgument("the motion resolution must be positive");
+  const double steps = std::ceil(distance / resolution);
+  if (!(steps <= kMostSteps)) {
+    throw InvalidArgument("the motion needs more than 10^7 states at resolution " + std::to_string(resolution));
+  }
+  return std::max<std::size_t>(1, static_cast<std::size_t>(steps));
+}
 
 // The turn from a to b the shorter way, in (-pi, pi].
 double turn_between(double a, double b) {
@@ -703,8 +726,9 @@ ChainPose between(const ChainPose& a, const ChainPose& b, double s) {
 }
 
 // Walks a motion: `bad(s)` answers whether the state at s collides (and what it hits);
-// `free_step(s)` (certified) gives how far s may advance with no collision possible, or a
-// negative value when the state is too close to contact. Discrete: `steps` equal steps.
+// `free_step(s, near)` (certified) gives how far s may advance with no collision possible and
+// sets `near` to what limits the step, or returns a negative value when the state is too close
+// to contact. Discrete: `steps` equal steps.
 template <class Bad, class FreeStep>
 MotionResult walk(MotionCheck mode, std::size_t steps, Bad bad, FreeStep free_step) {
   MotionResult r;
@@ -726,10 +750,11 @@ MotionResult walk(MotionCheck mode, std::size_t steps, Bad bad, FreeStep free_st
     ++r.checks;
     CollisionHit h;
     const double step = free_step(s, h);
-    if (step < 0) {
+    if (step < 0 || (s < 1 && !(step >= kLeastStep))) {
       r.valid = false;
       r.last_valid = s;
       r.hit = h;
+      r.hit.colliding = true;
       return r;
     }
     if (s >= 1) return r;
@@ -744,17 +769,15 @@ MotionResult CollisionWorld::motion_valid(const CollisionRobot& robot, const Pos
   require_rigid(robot);
   if (!(resolution > 0) || !std::isfinite(resolution)) throw InvalidArgument("the motion resolution must be positive");
   const double moved = (b.position - a.position).norm(), turned = std::fabs(turn_between(a.theta, b.theta));
-  const std::size_t steps = std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil((moved + 0.5 * turned) / resolution)));
+  const std::size_t steps = discrete_steps(moved + 0.5 * turned, resolution);
   // How far any robot point moves as s goes from 0 to 1.
   const double sweep = moved + robot.radius() * turned;
   return walk(
       mode, steps, [&](double s) { return collides(robot, between(a, b, s)); },
-      [&](double s, CollisionHit& hit) {
+      [&](double s, CollisionHit& near) {
         const Clearance c = clearance(robot, between(a, b, s));
-        if (c.distance <= kTooClose) {
-          hit = {true, c.obstacle, c.what};  // what it hits, or is that close to
-          return -1.0;
-        }
+        near = {true, c.obstacle, c.what};  // what it hits, or is nearest
+        if (c.distance <= kTooClose) return -1.0;
         return sweep > 0 ? c.distance / sweep : 2.0;
       });
 }
@@ -785,41 +808,43 @@ MotionResult CollisionWorld::motion_valid(const CollisionRobot& robot, const Cha
     bound += base_turn * reach;
     sweeps.push_back(bound);
   }
-  const std::size_t steps = std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(distance / resolution)));
+  const std::size_t steps = discrete_steps(distance, resolution);
   return walk(
       mode, steps, [&](double s) { return collides(robot, between(a, b, s)); },
-      [&](double s, CollisionHit& hit) {
+      [&](double s, CollisionHit& near) {
         // One placement of the links serves the walls, the obstacles, the clearances and the
         // self-distances.
         PlacedChain chain = placed_links(robot, between(a, b, s));
         if (CollisionHit h = impl_->chain_hit(chain); h.colliding) {
-          hit = h;
+          near = h;
           return -1.0;
         }
         // Each link may move as far as its own clearance allows: link i needs clearance_i /
         // sweeps[i] of s to reach an obstacle; two links that do not share a joint need their
-        // distance over the sum of their sweeps to meet.
+        // distance over the sum of their sweeps to meet. A link or pair that does not move
+        // still counts as colliding when nearer than kTooClose.
         double step = std::numeric_limits<double>::infinity();
         for (std::size_t i = 0; i < chain.links.size(); ++i) {
           Clearance c = unbounded();
           impl_->lower_to_nearest(chain.links[i], c);
-          if (c.distance <= kTooClose) {
-            hit = {true, c.obstacle, c.what};  // what it is that close to
-            return -1.0;
-          }
-          if (sweeps[i] > 0) step = std::min(step, c.distance / sweeps[i]);
+          const double limit = sweeps[i] > 0 ? c.distance / sweeps[i] : std::numeric_limits<double>::infinity();
+          if (c.distance <= kTooClose || limit < step) near = {true, c.obstacle, c.what};
+          if (c.distance <= kTooClose) return -1.0;
+          step = std::min(step, limit);
         }
         for (std::size_t i = 0; i < chain.links.size(); ++i) {
           const fcl::AABB<double>& box = chain.links[i].getAABB();
           for (std::size_t j = i + 2; j < chain.links.size(); ++j) {
             const double rate = sweeps[i] + sweeps[j];
-            if (rate <= 0 || box.distance(chain.links[j].getAABB()) >= step * rate) continue;  // cannot be nearer
+            const double apart = box.distance(chain.links[j].getAABB());
+            if (apart > kTooClose && !(apart < step * rate)) continue;  // cannot be nearer
             const double d = ring_distance(chain.links[i].ring(), chain.links[j].ring());
-            if (d <= kTooClose) {
-              hit = {true, std::nullopt, "links " + std::to_string(i + 1) + " and " + std::to_string(j + 1)};
-              return -1.0;
+            const double limit = rate > 0 ? d / rate : std::numeric_limits<double>::infinity();
+            if (d <= kTooClose || limit < step) {
+              near = {true, std::nullopt, "links " + std::to_string(i + 1) + " and " + std::to_string(j + 1)};
             }
-            step = std::min(step, d / rate);
+            if (d <= kTooClose) return -1.0;
+            step = std::min(step, limit);
           }
         }
         return std::isfinite(step) ? step : 2.0;
