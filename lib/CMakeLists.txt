@@ -93,6 +93,37 @@ install(DIRECTORY include/cspace DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(FILES "${PROJECT_BINARY_DIR}/include/cspace/export.hpp"
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/cspace)
 
+# --- cspace::planning: the OMPL layer (libcspace_planning.so) --------------------------------
+# OMPL 1.5's config (Debian) defines variables, not a target; it links Boost's filesystem,
+# serialization and system libraries, which scripts/install-deps installs.
+find_package(ompl REQUIRED)
+add_library(cspace_planning SHARED
+  src/planning/ompl.cpp
+  src/planning/plan.cpp
+)
+add_library(cspace::planning ALIAS cspace_planning)
+generate_export_header(cspace_planning
+  BASE_NAME CSPACE_PLANNING
+  EXPORT_FILE_NAME "${PROJECT_BINARY_DIR}/include/cspace/planning/export.hpp")
+set_target_properties(cspace_planning PROPERTIES
+  VERSION ${PROJECT_VERSION}
+  SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR}
+  CXX_VISIBILITY_PRESET hidden
+  VISIBILITY_INLINES_HIDDEN ON
+  EXPORT_NAME planning)
+target_compile_features(cspace_planning PUBLIC cxx_std_17)
+# OMPL's own list also names /usr/include, which must not become a -isystem directory.
+target_include_directories(cspace_planning SYSTEM PUBLIC ${OMPL_INCLUDE_DIR})
+target_include_directories(cspace_planning PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(cspace_planning PUBLIC cspace ${OMPL_LIBRARIES})
+cspace_set_warnings(cspace_planning)
+install(TARGETS cspace_planning EXPORT cspaceTargets
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(FILES "${PROJECT_BINARY_DIR}/include/cspace/planning/export.hpp"
+        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/cspace/planning)
+
 include(CMakePackageConfigHelpers)
 set(CSPACE_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/cspace)
 configure_package_config_file("${PROJECT_SOURCE_DIR}/cmake/cspaceConfig.cmake.in"

@@ -138,6 +138,15 @@ class CSPACE_EXPORT CollisionWorld {
   /// Distance from `robot` at `pose` to the nearest obstacle or wall; 0 when colliding.
   Clearance clearance(const CollisionRobot& robot, const Pose2& pose) const;
 
+  /// Whether the point `p` lies in (or on) an obstacle or beyond (or on) a wall: a point robot.
+  /// InvalidArgument when `p` is not finite.
+  CollisionHit collides(const Point2& p) const;
+  /// Distance from the point `p` to the nearest obstacle or wall; 0 when it collides.
+  Clearance clearance(const Point2& p) const;
+  /// Whether the segment from `a` to `b` is free for a point robot; `resolution` is the discrete
+  /// mode's step (world units), the certified mode steps by the clearance.
+  MotionResult motion_valid(const Point2& a, const Point2& b, MotionCheck mode, double resolution = 0.01) const;
+
   /// Whether a chain at `pose` hits an obstacle or a wall (`what` names it) or itself: two
   /// links that are not neighbours overlap or touch (`what` = "links I and J", 1-based).
   /// InvalidArgument when `robot` is not a chain, the joint count is not its link count, or an

@@ -576,6 +576,71 @@ Clearance CollisionWorld::clearance(const CollisionRobot& robot, const Pose2& po
   return out;
 }
 
+// --- points ------------------------------------------------------------------------------
+
+namespace {
+
+// The geometry a point robot's part carries: never handed to FCL's narrowphase (the point
+// queries test the obstacles' rings themselves), but the broadphase asks every object for one.
+const std::shared_ptr<Geometry>& point_geometry() {
+  static const std::shared_ptr<Geometry> box = [] {
+    auto b = std::make_shared<fcl::Box<double>>(0, 0, 0);
+    b->computeLocalAABB();
+    return b;
+  }();
+  return box;
+}
+
+// Whether p lies in or on the convex counter-clockwise ring.
+bool in_convex(const Point2& p, const std::vector<Point2>& ring) {
+  for (std::size_t i = 0; i < ring.size(); ++i) {
+    if (cross(ring[(i + 1) % ring.size()] - ring[i], p - ring[i]) < 0) return false;
+  }
+  return true;
+}
+
+struct PointData {
+  const std::vector<std::vector<Point2>>* rings = nullptr;
+  const Part* part = nullptr;
+  const Object* hit = nullptr;
+};
+
+bool point_callback(Object* a, Object* b, void* data) {
+  auto* d = static_cast<PointData*>(data);
+  const Object* other = a == d->part ? b : a;
+  const std::size_t index = reinterpret_cast<std::size_t>(other->getUserData()) - 1;
+  if (!in_convex(d->part->ring().front(), (*d->rings)[index])) return false;
+  d->hit = other;
+  return true;
+}
+
+Part point_part(const Point2& p) {
+  if (!p.allFinite()) throw InvalidArgument("the point is not finite");
+  return Part(point_geometry(), transform_of(Eigen::Matrix2d::Identity(), p), {p}, kRobotHalfHeight);
+}
+
+}  // namespace
+
+CollisionHit CollisionWorld::collides(const Point2& p) const {
+  Part part = point_part(p);
+  if (auto hit = impl_->wall_hit(p)) return *hit;
+  PointData data;
+  data.rings = &impl_->rings;
+  data.part = &part;
+  impl_->manager.collide(&part, &data, point_callback);
+  if (!data.hit) return {};
+  const Tag& tag = impl_->tag_of(data.hit);
+  return {true, tag.obstacle, tag.what};
+}
+
+Clearance CollisionWorld::clearance(const Point2& p) const {
+  if (const CollisionHit hit = collides(p); hit.colliding) return {0.0, hit.obstacle, hit.what};
+  Part part = point_part(p);
+  Clearance out = unbounded();
+  impl_->lower_to_nearest(part, out);
+  return out;
+}
+
 // --- chains ------------------------------------------------------------------------------
 
 std::vector<std::pair<Point2, Point2>> chain_link_ends(const std::vector<ChainLink>& links, const ChainPose& pose) {
@@ -779,6 +844,25 @@ MotionResult CollisionWorld::motion_valid(const CollisionRobot& robot, const Pos
         near = {true, c.obstacle, c.what};  // what it hits, or is nearest
         if (c.distance <= kTooClose) return -1.0;
         return sweep > 0 ? c.distance / sweep : 2.0;
+      });
+}
+
+MotionResult CollisionWorld::motion_valid(const Point2& a, const Point2& b, MotionCheck mode, double resolution) const {
+  if (!(resolution > 0) || !std::isfinite(resolution)) throw InvalidArgument("the motion resolution must be positive");
+  point_part(a);  // checks both ends before any work
+  point_part(b);
+  const double moved = (b - a).norm();
+  const std::size_t steps = std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(moved / resolution)));
+  auto at = [&](double s) { return Point2(a + (b - a) * s); };
+  return walk(
+      mode, steps, [&](double s) { return collides(at(s)); },
+      [&](double s, CollisionHit& hit) {
+        const Clearance c = clearance(at(s));
+        if (c.distance <= kTooClose) {
+          hit = {true, c.obstacle, c.what};
+          return -1.0;
+        }
+        return moved > 0 ? c.distance / moved : 2.0;
       });
 }
 

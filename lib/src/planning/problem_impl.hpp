@@ -1,0 +1,26 @@
+// SPDX-License-Identifier: MIT
+// Problem's private state, shared by the planning sources.
+#pragma once
+
+#include <cspace/planning/plan.hpp>
+
+#include <memory>
+#include <optional>
+
+namespace cspace::planning {
+
+struct Problem::Impl {
+  RobotKind kind = RobotKind::point;
+  std::shared_ptr<const CollisionWorld> world;
+  std::optional<CollisionRobot> robot;
+  State start, goal;
+  Pose2 base;
+  Box2 bounds;
+  std::shared_ptr<const Scene> scene;  // for the optimality ratio (visibility graphs)
+
+  Pose2 pose(const State& s) const { return Pose2{{s[0], s[1]}, s[2]}; }
+  ChainPose chain_pose(const State& s) const { return ChainPose{base, s}; }
+  double clearance(const State& s) const;
+};
+
+}  // namespace cspace::planning
