@@ -852,16 +852,14 @@ MotionResult CollisionWorld::motion_valid(const Point2& a, const Point2& b, Moti
   point_part(a);  // checks both ends before any work
   point_part(b);
   const double moved = (b - a).norm();
-  const std::size_t steps = std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(moved / resolution)));
+  const std::size_t steps = discrete_steps(moved, resolution);
   auto at = [&](double s) { return Point2(a + (b - a) * s); };
   return walk(
       mode, steps, [&](double s) { return collides(at(s)); },
-      [&](double s, CollisionHit& hit) {
+      [&](double s, CollisionHit& near) {
         const Clearance c = clearance(at(s));
-        if (c.distance <= kTooClose) {
-          hit = {true, c.obstacle, c.what};
-          return -1.0;
-        }
+        near = {true, c.obstacle, c.what};
+        if (c.distance <= kTooClose) return -1.0;
         return moved > 0 ? c.distance / moved : 2.0;
       });
 }
