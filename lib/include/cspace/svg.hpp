@@ -60,6 +60,12 @@ class CSPACE_EXPORT SvgCanvas {
   void polyline(SvgLayer layer, const std::vector<Point2>& points, const SvgStyle& style);
   /// A straight segment.
   void segment(SvgLayer layer, const Point2& a, const Point2& b, const SvgStyle& style);
+  /// One frame of a looping animation (SVG's SMIL `animate`, shown by browsers): the shape is
+  /// visible only during frame `frame` of `frames` equal frames of a `seconds`-long loop.
+  /// `closed`: a polygon, else a polyline (two points: a segment). InvalidArgument unless
+  /// frame < frames and seconds > 0.
+  void frame(SvgLayer layer, const std::vector<Point2>& points, bool closed, const SvgStyle& style, std::size_t frame,
+             std::size_t frames, double seconds);
   /// A round marker of `radius_px` pixels.
   void marker(SvgLayer layer, const Point2& at, double radius_px, const SvgStyle& style,
               std::string_view title = {});

@@ -178,6 +178,8 @@ const char* to_string(PlanStatus status) {
   return "none";
 }
 
+void quiet_ompl(bool quiet) { ompl::msg::setLogLevel(quiet ? ompl::msg::LOG_WARN : ompl::msg::LOG_DEBUG); }
+
 bool seed_ompl(std::uint64_t seed) {
   // OMPL complains on its console when the seed comes too late; the result says so instead.
   const ompl::msg::LogLevel level = ompl::msg::getLogLevel();

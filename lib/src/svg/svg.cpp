@@ -288,6 +288,25 @@ void SvgCanvas::segment(SvgLayer layer, const Point2& a, const Point2& b, const 
                  "\" y2=\"" + num(q.y()) + "\"" + style_attr(style) + "/>");
 }
 
+void SvgCanvas::frame(SvgLayer layer, const std::vector<Point2>& points, bool closed, const SvgStyle& style,
+                      std::size_t frame, std::size_t frames, double seconds) {
+  if (!(frame < frames) || !(seconds > 0) || !std::isfinite(seconds)) {
+    throw InvalidArgument("an animation frame needs frame < frames and a positive loop time");
+  }
+  if (points.empty()) return;
+  std::string values, times;
+  for (std::size_t f = 0; f < frames; ++f) {
+    values += (f ? ";" : "") + std::string(f == frame ? "visible" : "hidden");
+    times += (f ? ";" : "") + num(static_cast<double>(f) / static_cast<double>(frames));
+  }
+  SvgStyle st = style;
+  if (!closed) st.fill = "none";
+  add(layer, std::string("<") + (closed ? "polygon" : "polyline") + " points=\"" + points_attr(points) + "\"" + style_attr(st) +
+                 " visibility=\"hidden\"><animate attributeName=\"visibility\" calcMode=\"discrete\" values=\"" + values +
+                 "\" keyTimes=\"" + times + "\" dur=\"" + num(seconds) + "s\" repeatCount=\"indefinite\"/></" +
+                 (closed ? "polygon" : "polyline") + ">");
+}
+
 void SvgCanvas::marker(SvgLayer layer, const Point2& at, double radius_px, const SvgStyle& style,
                        std::string_view title) {
   const Point2 p = to_px(at);

@@ -130,6 +130,9 @@ CSPACE_PLANNING_EXPORT std::vector<std::string> planner_names();
 /// the known ones), a bad parameter, or a time that is not positive.
 CSPACE_PLANNING_EXPORT PlanResult plan(const Problem& problem, const PlanRequest& request);
 
+/// Turns OMPL's console messages (its Debug and Info lines on stderr) off, or back on.
+CSPACE_PLANNING_EXPORT void quiet_ompl(bool quiet = true);
+
 /// Sets the seed of OMPL's random generators; true when it took effect (only before OMPL has
 /// made its first generator in this process).
 CSPACE_PLANNING_EXPORT bool seed_ompl(std::uint64_t seed);
