@@ -131,8 +131,11 @@ TEST(Collision, CertifiedMotionsCatchAWallTheDiscreteCheckStepsOver) {
   EXPECT_EQ(discrete.checks, 81u);
   EXPECT_FALSE(certified.valid);
   EXPECT_EQ(certified.hit.what, "W");
-  // It stopped just before the wall: at most 1e-9 from contact, x within the last step of 5.0295.
-  EXPECT_NEAR(a.position.x() + certified.last_valid * 8, 5.0295, 1e-6);
+  // last_valid is the last state it found clear of the wall (planners add that state to their
+  // graphs): before the wall, free, farther than 1e-9 from it.
+  const Pose2 last{{a.position.x() + certified.last_valid * 8, 5}, 0};
+  EXPECT_LT(last.position.x(), 5.0295);
+  EXPECT_GT(world.clearance(tiny, last).distance, 1e-9);
   std::printf("thin wall: discrete %zu checks (missed it), certified %zu checks (caught it)\n", discrete.checks,
               certified.checks);
   // The same motion turning as it goes, and a chain swinging through it.

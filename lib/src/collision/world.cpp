@@ -810,19 +810,22 @@ MotionResult walk(MotionCheck mode, std::size_t steps, Bad bad, FreeStep free_st
     }
     return r;
   }
-  double s = 0;
+  double s = 0, last_free = 0;  // last_free: the last state found clear of contact
   for (;;) {
     ++r.checks;
     CollisionHit h;
     const double step = free_step(s, h);
     if (step < 0 || (s < 1 && !(step >= kLeastStep))) {
       r.valid = false;
-      r.last_valid = s;
+      // The state at s is too close (or the step too short); the one before it was clear, and
+      // so is everything up to it (planners add the state there as a vertex).
+      r.last_valid = step < 0 ? last_free : s;
       r.hit = h;
       r.hit.colliding = true;
       return r;
     }
     if (s >= 1) return r;
+    last_free = s;
     s = std::min(1.0, s + step);
   }
 }
