@@ -437,3 +437,26 @@ cspace_app_test(check.chain_pose --exit 2 --empty-stdout --stderr "--pose places
   -- ${CHECKAPP} ${DATA}/env2.scene --chain 3 --pose 1 1 0)
 cspace_app_test(check.slice_needs_svg --exit 2 --empty-stdout --stderr "--slice draws a picture"
   -- ${CHECKAPP} ${DATA}/env1.scene --robot-rect 1 1 --slice)
+
+# cspace-plan: planners by name, seeds, JSON, pictures, errors.
+set(PLANAPP $<TARGET_FILE:cspace-plan>)
+cspace_app_test(plan.help --exit 0 --stdout "Usage" --stdout "--planner" --stdout "--animate" -- ${PLANAPP} --help)
+cspace_app_test(plan.list --exit 0 --stdout "RRTConnect\n" --stdout "RTP\n" --stdout "KPIECE1\n" -- ${PLANAPP} --list-planners)
+cspace_app_test(plan.point_json --exit 0 --stdout "\"status\": \"exact\"" --stdout "\"optimality_ratio\"" --stdout "\"certified\": true"
+  -- ${PLANAPP} ${DATA}/env2.scene --point --start 1 1 --goal 9 9 --seed 1 --json)
+cspace_app_test(plan.box_svg --exit 0 --stdout "status: exact" --stdout "certified re-check: every motion free" --xml box.svg
+  -- ${PLANAPP} ${DATA}/env1.scene --robot-rect 1 0.5 --start 1 1 0 --goal 9 9 0 --seed 2 --simplify --svg box.svg --show-graph --animate)
+cspace_app_test(plan.rtp_chain --exit 0 --stdout "status: exact" --stdout "chain horn10 (10 links)" --xml chain.svg
+  -- ${PLANAPP} ${DATA}/chain-horn-10.scene --planner RTP --time 60 --seed 3 --svg chain.svg --animate)
+cspace_app_test(plan.unknown_planner --exit 1 --empty-stdout --stderr "unknown planner 'RRRT'; known planners: ABITstar"
+  -- ${PLANAPP} ${DATA}/env1.scene --point --start 1 1 --goal 9 9 --planner RRRT)
+cspace_app_test(plan.start_collides --exit 1 --empty-stdout --stderr "the start (3.5, 4) collides with A"
+  -- ${PLANAPP} ${DATA}/env1.scene --point --start 3.5 4 --goal 9 9)
+cspace_app_test(plan.goal_collides_box --exit 1 --empty-stdout --stderr "the goal (9.8, 9, 0 degrees) collides with bounds"
+  -- ${PLANAPP} ${DATA}/env1.scene --robot-rect 1 0.5 --start 1 1 0 --goal 9.8 9 0)
+cspace_app_test(plan.bad_state --exit 1 --empty-stdout --stderr "--start: this problem's states are X Y THETA (degrees), got 2 values"
+  -- ${PLANAPP} ${DATA}/env1.scene --robot-rect 1 0.5 --start 1 1 --goal 9 9 0)
+cspace_app_test(plan.bad_param --exit 1 --empty-stdout --stderr "planner RTP has no parameter 'speed'"
+  -- ${PLANAPP} ${DATA}/env1.scene --point --start 1 1 --goal 9 9 --planner RTP --param speed=2)
+add_test(NAME app.plan.seed_reproduces
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check-plan-seed.sh ${PLANAPP} ${DATA}/env2.scene --robot-rect 1 0.5 --start 1 1 0 --goal 9 9 0 --planner RRT)

@@ -42,7 +42,6 @@
 #include <ompl/geometric/planners/rrt/SORRTstar.h>
 #include <ompl/geometric/planners/rrt/TRRT.h>
 #include <ompl/geometric/planners/sbl/SBL.h>
-#include <ompl/geometric/planners/sst/SST.h>
 #include <ompl/geometric/planners/stride/STRIDE.h>
 
 #include <cmath>
@@ -108,6 +107,10 @@ bool ChainStateSpace::equalStates(const ob::State* a, const ob::State* b) const 
 
 double ChainStateSpace::getMaximumExtent() const { return M_PI * dimension_; }
 
+void ChainStateSpace::registerProjections() {
+  if (!hasDefaultProjection()) ob::RealVectorStateSpace::registerProjections();
+}
+
 namespace {
 
 // The chain's end point (the tip of the last link), the projection KPIECE1 and its kin grid.
@@ -132,6 +135,34 @@ class TipProjection : public ob::ProjectionEvaluator {
   Problem problem_;
 };
 
+// The point's space: R², keeping the projection below.
+class PointStateSpace : public ob::RealVectorStateSpace {
+ public:
+  PointStateSpace() : ob::RealVectorStateSpace(2) {}
+  void registerProjections() override {
+    if (!hasDefaultProjection()) ob::RealVectorStateSpace::registerProjections();
+  }
+};
+
+// The point's position, the projection of the point's space. (OMPL 1.5.2's own identity
+// projection for a 2-D real vector space fails an Eigen assertion in KPIECE1 and its kin.)
+class PositionProjection : public ob::ProjectionEvaluator {
+ public:
+  PositionProjection(const ob::StateSpace* space, const Box2& bounds) : ob::ProjectionEvaluator(space), bounds_(bounds) {}
+  unsigned int getDimension() const override { return 2; }
+  void defaultCellSizes() override {
+    cellSizes_ = {(bounds_.max.x() - bounds_.min.x()) / 20, (bounds_.max.y() - bounds_.min.y()) / 20};
+  }
+  void project(const ob::State* state, Eigen::Ref<Eigen::VectorXd> projection) const override {
+    const auto* s = state->as<ob::RealVectorStateSpace::StateType>();
+    projection[0] = s->values[0];
+    projection[1] = s->values[1];
+  }
+
+ private:
+  Box2 bounds_;
+};
+
 }  // namespace
 
 ob::StateSpacePtr state_space(const Problem& problem) {
@@ -143,8 +174,9 @@ ob::StateSpacePtr state_space(const Problem& problem) {
   bounds.setHigh(1, b.max.y());
   switch (problem.kind()) {
     case RobotKind::point: {
-      auto space = std::make_shared<ob::RealVectorStateSpace>(2);
+      auto space = std::make_shared<PointStateSpace>();
       space->setBounds(bounds);
+      space->registerDefaultProjection(std::make_shared<PositionProjection>(space.get(), b));
       return space;
     }
     case RobotKind::rigid: {
@@ -385,7 +417,6 @@ const std::vector<std::pair<std::string, Factory>>& factories() {
       {"SORRTstar", make<og::SORRTstar>()},
       {"SPARS", make<og::SPARS>()},
       {"SPARStwo", make<og::SPARStwo>()},
-      {"SST", make<og::SST>()},
       {"STRIDE", make<og::STRIDE>()},
       {"TRRT", make<og::TRRT>()},
   };

@@ -12,9 +12,9 @@
 #include <ompl/geometric/SimpleSetup.h>
 #include <ompl/util/Console.h>
 
+#include <charconv>
 #include <chrono>
 #include <cmath>
-#include <sstream>
 
 namespace cspace::planning {
 
@@ -29,16 +29,19 @@ double wrapped(double a, double b) {
   return d;
 }
 
+std::string shortest(double v) {
+  char buf[64];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v == 0 ? 0.0 : v);
+  return std::string(buf, r.ptr);
+}
+
 std::string text(const State& s, RobotKind kind) {
-  std::ostringstream out;
-  out.precision(17);
-  out << '(';
+  std::string out = "(";
   for (std::size_t i = 0; i < s.size(); ++i) {
     const bool angle = kind == RobotKind::chain || (kind == RobotKind::rigid && i == 2);
-    out << (i ? ", " : "") << (angle ? s[i] * 180 / M_PI : s[i]);
-    if (angle) out << " degrees";
+    out += (i ? ", " : "") + shortest(angle ? s[i] * 180 / M_PI : s[i]) + (angle ? " degrees" : "");
   }
-  return out.str() + ')';
+  return out + ')';
 }
 
 std::shared_ptr<Problem::Impl> start_impl(const Scene& scene, RobotKind kind) {

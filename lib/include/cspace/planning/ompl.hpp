@@ -32,6 +32,8 @@ class CSPACE_PLANNING_EXPORT ChainStateSpace : public ompl::base::RealVectorStat
   void enforceBounds(ompl::base::State* state) const override;
   bool equalStates(const ompl::base::State* a, const ompl::base::State* b) const override;
   double getMaximumExtent() const override;
+  /// Keeps a default projection registered before setup (RealVectorStateSpace's would replace it).
+  void registerProjections() override;
 };
 
 /// The state space of `problem`: RealVectorStateSpace(2) for a point, SE2StateSpace for a rigid
@@ -92,6 +94,7 @@ class CSPACE_PLANNING_EXPORT RTP : public ompl::base::Planner {
  public:
   explicit RTP(const ompl::base::SpaceInformationPtr& si);
   ~RTP() override;
+  using ompl::base::Planner::solve;  // solve(seconds) too
   ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition& ptc) override;
   void clear() override;
   void setup() override;
