@@ -255,9 +255,10 @@ TEST(Collision, BadChainsAndPosesAreRefused) {
   EXPECT_THROW(world.motion_valid(box, Pose2{{5, 5}, 0}, Pose2{{6, 5}, 0}, MotionCheck::discrete, 1e-9), InvalidArgument);
 }
 
-// A motion that grazes a wall: the certified walk's steps shrink with the clearance, so below
-// 1e-5 of the motion's sweep it refuses the motion (conservatively) instead of taking up to
-// sweep / clearance steps (6e8 at a clearance of 1e-8, before).
+// A motion that grazes a wall: the certified walk's steps shrink with the clearance, so it
+// refuses a motion that would take more than 10^5 steps (conservatively) instead of taking
+// sweep / clearance steps (6e8 at a clearance of 1e-8, before). A motion that starts 1e-7 from
+// the wall and moves away is walked (a few steps).
 TEST(Collision, CertifiedMotionsGrazingAWallEndInBoundedSteps) {
   const CollisionWorld world(parse_scene("bounds -20 -20 20 20\nrect A 0 0 10 1\n"));
   const CollisionRobot link = CollisionRobot::chain({{1, 0}});
@@ -276,6 +277,11 @@ TEST(Collision, CertifiedMotionsGrazingAWallEndInBoundedSteps) {
       EXPECT_EQ(r.hit.what, "A");
     }
   }
+  const MotionResult away = world.motion_valid(box, Pose2{{5, 1.5 + 1e-7}, 0}, Pose2{{5, 8}, 0}, MotionCheck::certified);
+  EXPECT_TRUE(away.valid);
+  EXPECT_LT(away.checks, 100u);
+  const MotionResult back = world.motion_valid(box, Pose2{{5, 8}, 0}, Pose2{{5, 1.5 + 1e-7}, 0}, MotionCheck::certified);
+  EXPECT_TRUE(back.valid);
   // Links that do not move still count when nearer than 1e-9: link 3 lies 5e-10 beside link 1.
   const CollisionRobot folded = CollisionRobot::chain({{1, 0}, {5e-10, 0}, {1, 0}});
   const ChainPose pose{{{-10, -10}, 0}, {0, M_PI / 2, M_PI / 2}};

@@ -94,9 +94,9 @@ enum class MotionCheck {
   discrete,
   /// Certified: from each state, a step no longer than its clearance divided by a bound on how
   /// far any robot point moves per unit of motion, so no collision is missed however thin the
-  /// obstacle. A state closer than 1e-9 to contact counts as colliding, and so (conservatively)
-  /// does a motion that passes nearer to contact than 1e-5 of how far it sweeps, so a motion
-  /// takes at most 10^5 steps.
+  /// obstacle. A state closer than 1e-9 to contact counts as colliding, and a motion that would
+  /// need more than 10^5 steps (it grazes something, nearer than about 10^-5 of how far it
+  /// sweeps) is refused, conservatively.
   certified,
 };
 

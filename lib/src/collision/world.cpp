@@ -757,10 +757,11 @@ Clearance CollisionWorld::clearance(const CollisionRobot& robot, const ChainPose
 namespace {
 
 constexpr double kTooClose = 1e-9;  // certified mode: closer than this to contact is a collision
-// Certified mode: a step shorter than this fraction of the motion means the motion passes
-// nearer to contact than 1e-5 of how far it sweeps; it is refused (conservatively) rather than
-// walked in ever smaller steps (a motion grazing a wall at 1e-8 took 6e8 checks).
-constexpr double kLeastStep = 1e-5;
+// Certified mode: a motion that needs more states than this (it grazes something: the steps
+// shrink with the clearance) is refused, conservatively, rather than walked in ever smaller
+// steps (a motion grazing a wall at 1e-8 took 6e8 checks). Unlike a floor on the step, this
+// lets a motion start or end at a state close to contact and move away from it.
+constexpr std::size_t kMostCertifiedChecks = 100000;
 // Discrete mode: more states than this for one motion is a resolution error, not a check.
 constexpr double kMostSteps = 1e7;
 
@@ -815,10 +816,11 @@ MotionResult walk(MotionCheck mode, std::size_t steps, Bad bad, FreeStep free_st
     ++r.checks;
     CollisionHit h;
     const double step = free_step(s, h);
-    if (step < 0 || (s < 1 && !(step >= kLeastStep))) {
+    const bool stuck = s < 1 && (r.checks >= kMostCertifiedChecks || !(std::min(1.0, s + step) > s));
+    if (step < 0 || stuck) {
       r.valid = false;
-      // The state at s is too close (or the step too short); the one before it was clear, and
-      // so is everything up to it (planners add the state there as a vertex).
+      // The state at s is too close (or the walk too long); the one before it was clear, and so
+      // is everything up to it (planners add the state there as a vertex).
       r.last_valid = step < 0 ? last_free : s;
       r.hit = h;
       r.hit.colliding = true;
