@@ -316,7 +316,7 @@ int main(int argc, char** argv) {
     }
     std::optional<double> best;
     if (r.status != pl::PlanStatus::none) best = shortest_length(scene, setup);
-    const double moved = position_length(r.path);
+    const double moved = position_length(r.path), moved_before = position_length(r.unsimplified_path);
     const std::string ratio_meaning = setup.kind == pl::RobotKind::point
                                           ? "path length / the exact shortest length (visibility graph)"
                                           : "path's position length / the exact shortest length at the start's heading without turning (C-space visibility graph)";
@@ -346,6 +346,7 @@ int main(int argc, char** argv) {
       if (best) {
         j["shortest_length"] = *best;
         j["optimality_ratio"] = (setup.kind == pl::RobotKind::point ? r.length : moved) / *best;
+        if (o.simplify) j["unsimplified_optimality_ratio"] = (setup.kind == pl::RobotKind::point ? r.unsimplified_length : moved_before) / *best;
         j["optimality_ratio_meaning"] = ratio_meaning;
       }
       report = apps::json_text(j);
@@ -362,7 +363,11 @@ int main(int argc, char** argv) {
         out << "path: " << apps::count(r.path.size(), "state", "states") << ", length " << shortest(r.length);
         if (o.simplify) out << " (" << shortest(r.unsimplified_length) << " before simplification)";
         out << "\ncertified re-check: " << (r.certified ? "every motion free" : "FAILED: a motion of the path collides") << '\n';
-        if (best) out << "optimality ratio: " << shortest((setup.kind == pl::RobotKind::point ? r.length : moved) / *best) << " (" << ratio_meaning << " = " << shortest(*best) << ")\n";
+        if (best) {
+          out << "optimality ratio: " << shortest((setup.kind == pl::RobotKind::point ? r.length : moved) / *best);
+          if (o.simplify) out << " (" << shortest((setup.kind == pl::RobotKind::point ? r.unsimplified_length : moved_before) / *best) << " before simplification)";
+          out << "; " << ratio_meaning << " = " << shortest(*best) << '\n';
+        }
       }
       out << "graph: " << apps::count(r.graph_states, "state", "states") << ", " << apps::count(r.graph_edges, "edge", "edges")
           << "\ncollision checks: " << r.state_checks << " states, " << r.motion_checks << " motions (" << r.motion_states

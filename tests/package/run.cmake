@@ -41,9 +41,15 @@ if(NOT last_output MATCHES "cspace 0.1.0\nobstacles: 2\n")
   message(FATAL_ERROR "unexpected consumer output:\n${last_output}")
 endif()
 
+run("${WORK_DIR}/build/planning_consumer" "${SCENE}")
+message(STATUS "${last_output}")
+if(NOT last_output MATCHES "status: exact\ncertified: yes\n")
+  message(FATAL_ERROR "unexpected planning consumer output:\n${last_output}")
+endif()
+
 # The installed apps start (their run path finds the installed libcspace, not the build tree's).
 set(ENV{LD_LIBRARY_PATH} "")
-foreach(app cspace-convert cspace-overlap visgraph cspace-grid cspace-bug cspace-check)
+foreach(app cspace-convert cspace-overlap visgraph cspace-grid cspace-bug cspace-check cspace-plan)
   if(NOT EXISTS "${prefix}/bin/${app}")
     message(FATAL_ERROR "install is missing bin/${app}")
   endif()

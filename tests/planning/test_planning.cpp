@@ -88,7 +88,7 @@ void expect_exactly_free(const Scene& s, const std::vector<Point2>& body, const 
 double time_for(const std::string& planner) {
   if (planner == "SPARS" || planner == "SPARStwo") return 2.0;
   for (const char* optimal : {"RRTstar", "InformedRRTstar", "SORRTstar", "BITstar", "ABITstar", "AITstar", "PRM", "PRMstar",
-                              "LazyPRMstar", "RRTsharp", "RRTXstatic", "LBTRRT", "LazyLBTRRT", "SPARS", "SPARStwo"}) {
+                              "LazyPRMstar", "RRTsharp", "RRTXstatic", "LBTRRT", "SPARS", "SPARStwo"}) {
     if (planner == optimal) return 0.3;
   }
   return 10.0;

@@ -32,7 +32,6 @@
 #include <ompl/geometric/planners/rrt/BiTRRT.h>
 #include <ompl/geometric/planners/rrt/InformedRRTstar.h>
 #include <ompl/geometric/planners/rrt/LBTRRT.h>
-#include <ompl/geometric/planners/rrt/LazyLBTRRT.h>
 #include <ompl/geometric/planners/rrt/LazyRRT.h>
 #include <ompl/geometric/planners/rrt/RRT.h>
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
@@ -384,6 +383,11 @@ Factory make() {
   return [](const ob::SpaceInformationPtr& si) { return std::make_shared<P>(si); };
 }
 
+// Every geometric planner of OMPL 1.5.2 that solves these problems, but two: SST (no exact
+// solution on env1 in 2 s: it reaches the goal only approximately) and LazyLBTRRT (fails an
+// assertion in OMPL's LPAstarOnGraph::removeEdge and aborts, on env1). Not the multi-threaded
+// ones (pRRT, pSBL), CForest, the quotient-space, experience and XXL planners (they need set-up
+// beyond a state space), nor the control-based ones.
 const std::vector<std::pair<std::string, Factory>>& factories() {
   static const std::vector<std::pair<std::string, Factory>> all{
       {"ABITstar", make<og::ABITstar>()},
@@ -397,7 +401,6 @@ const std::vector<std::pair<std::string, Factory>>& factories() {
       {"FMT", make<og::FMT>()},
       {"InformedRRTstar", make<og::InformedRRTstar>()},
       {"KPIECE1", make<og::KPIECE1>()},
-      {"LazyLBTRRT", make<og::LazyLBTRRT>()},
       {"LazyPRM", make<og::LazyPRM>()},
       {"LazyPRMstar", make<og::LazyPRMstar>()},
       {"LazyRRT", make<og::LazyRRT>()},

@@ -261,6 +261,7 @@ PlanResult plan(const Problem& problem, const PlanRequest& request) {
     return states;
   };
   out.path = states_of(path);
+  out.unsimplified_path = out.path;
   out.unsimplified_length = out.length = length_of(out.path);
   if (request.simplify) {
     const auto t0 = std::chrono::steady_clock::now();

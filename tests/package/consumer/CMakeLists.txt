@@ -7,3 +7,7 @@ find_package(cspace 0.1 REQUIRED)
 
 add_executable(consumer main.cpp)
 target_link_libraries(consumer PRIVATE cspace::cspace)
+
+# The OMPL layer: a second library of the same package.
+add_executable(planning_consumer planning.cpp)
+target_link_libraries(planning_consumer PRIVATE cspace::planning)

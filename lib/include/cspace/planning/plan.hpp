@@ -110,6 +110,7 @@ struct PlanResult {
   std::vector<State> path;       ///< start first; each straight motion between neighbours is checked
   double length = 0.0;           ///< of `path`, in the space's metric
   double unsimplified_length = 0.0;  ///< before simplification (= length without it)
+  std::vector<State> unsimplified_path;  ///< the planner's path before simplification (= path without it)
   bool certified = false;        ///< the path passed the certified re-check
   std::size_t graph_states = 0;  ///< vertices of the planner's graph
   std::size_t graph_edges = 0;   ///< edges of the planner's graph
