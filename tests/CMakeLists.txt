@@ -56,7 +56,8 @@ gtest_discover_tests(cspace_internal_tests DISCOVERY_TIMEOUT 60 TEST_PREFIX inte
 # The planning library (OMPL), on its own.
 add_executable(cspace_planning_tests planning/test_planning.cpp)
 target_link_libraries(cspace_planning_tests PRIVATE cspace::planning GTest::gtest_main)
-target_compile_definitions(cspace_planning_tests PRIVATE CSPACE_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+target_compile_definitions(cspace_planning_tests PRIVATE CSPACE_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
+  CSPACE_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 cspace_set_warnings(cspace_planning_tests)
 gtest_discover_tests(cspace_planning_tests DISCOVERY_TIMEOUT 60 TEST_PREFIX planning. PROPERTIES TIMEOUT 1200)
 

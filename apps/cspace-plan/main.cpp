@@ -267,7 +267,8 @@ int main(int argc, char** argv) {
   app.add_option("--goal", o.goal, "goal, as --start; default: the scene's")->expected(-1);
   app.add_option("--planner", o.planner, "planner name (--list-planners)");
   app.add_option("--time", o.time, "seconds the planner may run")->check(apps::real_number(0));
-  app.add_option("--seed", o.seed, "seed of OMPL's random generators (same seed, same path)");
+  app.add_option("--seed", o.seed, "seed of OMPL's random generators, 1 to 4294967295 (same seed, same path)")
+      ->check(apps::whole_number(1, 4294967295L));
   app.add_option("--param", o.params, "planner parameter NAME=VALUE (e.g. goal_bias=0.1 for RTP); repeatable");
   app.add_option("--motion", o.motion, "motion check while planning: certified, or discrete (OMPL's resolution check)")
       ->check(apps::one_of({"certified", "discrete"}));
@@ -310,12 +311,11 @@ int main(int argc, char** argv) {
       throw InvalidArgument("unknown planner '" + o.planner + "'; known planners: " + list);
     }
     pl::PlanResult r = pl::plan(*setup.problem, request);
-    if (o.seed) {
-      r.seeded = seeded;
-      r.seed = *o.seed;
-    }
+    r.seeded = seeded;  // r.seed is the seed OMPL used
     std::optional<double> best;
-    if (r.status != pl::PlanStatus::none) best = shortest_length(scene, setup);
+    // The ratio compares paths that reach the goal, in a bounded scene (the visibility graph of an
+    // unbounded one may go around what the planner's bounds cut off).
+    if (r.status == pl::PlanStatus::exact && scene.bounds) best = shortest_length(scene, setup);
     const double moved = position_length(r.path), moved_before = position_length(r.unsimplified_path);
     const std::string ratio_meaning = setup.kind == pl::RobotKind::point
                                           ? "path length / the exact shortest length (visibility graph)"
@@ -341,7 +341,10 @@ int main(int argc, char** argv) {
                        {"motion_checks", r.motion_checks},
                        {"motion_states", r.motion_states},
                        {"motion", o.motion},
-                       {"seed", o.seed ? nlohmann::json(*o.seed) : nlohmann::json(r.seed)},
+                       {"seed", r.seed},
+                       {"requested_seed", o.seed ? nlohmann::json(*o.seed) : nlohmann::json(nullptr)},
+                       {"goal_distance", r.status == pl::PlanStatus::none ? nlohmann::json(nullptr) : nlohmann::json(r.goal_distance)},
+                       {"rejected_by_certified_check", !r.rejected_path.empty()},
                        {"seeded", o.seed ? nlohmann::json(seeded) : nlohmann::json(nullptr)}};
       if (best) {
         j["shortest_length"] = *best;
@@ -357,8 +360,13 @@ int main(int argc, char** argv) {
               : setup.kind == pl::RobotKind::rigid ? setup.rigid->robot.name + " (" + setup.rigid->source + ", SE(2))"
                                                    : "chain " + setup.chain->name + " (" + apps::count(setup.chain->links.size(), "link", "links") + ")")
           << "\nplanner: " << r.planner << " (" << shortest(o.time) << " s limit, " << o.motion << " motions"
-          << (o.seed ? ", seed " + std::to_string(*o.seed) : std::string()) << ")\nstatus: " << pl::to_string(r.status)
-          << "\nsolve time: " << apps::milliseconds(r.seconds) << '\n';
+          << ", seed " << r.seed << (o.seed && !seeded ? " (the requested seed came too late for OMPL)" : "") << ")\nstatus: "
+          << pl::to_string(r.status) << "\nsolve time: " << apps::milliseconds(r.seconds) << '\n';
+      if (!r.rejected_path.empty()) {
+        out << "the planner's path (" << apps::count(r.rejected_path.size(), "state", "states")
+            << ") failed the certified re-check: a motion of it collides (a discrete check stepped through an obstacle), so no path is reported\n";
+      }
+      if (r.status == pl::PlanStatus::approximate) out << "distance left to the goal: " << shortest(r.goal_distance) << '\n';
       if (r.status != pl::PlanStatus::none) {
         out << "path: " << apps::count(r.path.size(), "state", "states") << ", length " << shortest(r.length);
         if (o.simplify) out << " (" << shortest(r.unsimplified_length) << " before simplification)";

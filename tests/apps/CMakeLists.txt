@@ -458,5 +458,15 @@ cspace_app_test(plan.bad_state --exit 1 --empty-stdout --stderr "--start: this p
   -- ${PLANAPP} ${DATA}/env1.scene --robot-rect 1 0.5 --start 1 1 --goal 9 9 0)
 cspace_app_test(plan.bad_param --exit 1 --empty-stdout --stderr "planner RTP has no parameter 'speed'"
   -- ${PLANAPP} ${DATA}/env1.scene --point --start 1 1 --goal 9 9 --planner RTP --param speed=2)
+cspace_app_test(plan.heading_180 --exit 0 --stdout "status: exact"
+  -- ${PLANAPP} ${DATA}/env2.scene --robot-rect 1 0.5 --start 1 1 180 --goal 9 9 -180 --planner RRT --seed 1)
+cspace_app_test(plan.discrete_through_thin_wall --exit 0 --stdout "status: none" --stdout "failed the certified re-check"
+  -- ${PLANAPP} ${TDATA}/thin-wall.scene --point --start 1 5 --goal 9 5 --motion discrete --seed 1)
+cspace_app_test(plan.huge_time --exit 1 --empty-stdout --stderr "the planning time must be a number of seconds in (0, 1e6"
+  -- ${PLANAPP} ${DATA}/env1.scene --point --start 1 1 --goal 9 9 --time 1e10)
+cspace_app_test(plan.nan_param --exit 1 --empty-stdout --stderr "planner RTP: bad value 'nan' for parameter 'goal_bias'"
+  -- ${PLANAPP} ${DATA}/env1.scene --point --start 1 1 --goal 9 9 --planner RTP --param goal_bias=nan)
+cspace_app_test(plan.outside_bounds --exit 1 --empty-stdout --stderr "the start (-1, 1) lies outside the planning bounds"
+  -- ${PLANAPP} ${DATA}/env1.scene --point --start -1 1 --goal 9 9)
 add_test(NAME app.plan.seed_reproduces
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check-plan-seed.sh ${PLANAPP} ${DATA}/env2.scene --robot-rect 1 0.5 --start 1 1 0 --goal 9 9 0 --planner RRT)

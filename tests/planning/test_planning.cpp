@@ -11,6 +11,7 @@
 #include <ompl/base/PlannerData.h>
 #include <ompl/base/ScopedState.h>
 #include <ompl/base/goals/GoalState.h>
+#include <ompl/base/spaces/SE2StateSpace.h>
 #include <ompl/geometric/PathGeometric.h>
 
 #include <Eigen/Geometry>
@@ -18,6 +19,7 @@
 #include <cmath>
 #include <cstdio>
 #include <optional>
+#include <random>
 #include <string>
 
 namespace cspace::planning {
@@ -87,7 +89,7 @@ void expect_exactly_free(const Scene& s, const std::vector<Point2>& body, const 
 // the others stop at their first solution.
 double time_for(const std::string& planner) {
   if (planner == "SPARS" || planner == "SPARStwo") return 2.0;
-  for (const char* optimal : {"RRTstar", "InformedRRTstar", "SORRTstar", "BITstar", "ABITstar", "AITstar", "PRM", "PRMstar",
+  for (const char* optimal : {"RRTstar", "InformedRRTstar", "BITstar", "ABITstar", "AITstar", "PRM", "PRMstar",
                               "LazyPRMstar", "RRTsharp", "RRTXstatic", "LBTRRT", "SPARS", "SPARStwo"}) {
     if (planner == optimal) return 0.3;
   }
@@ -102,7 +104,9 @@ TEST(Planning, EveryPlannerSolvesTheWriteUpsWorldsWithExactlyFreePaths) {
   int plans = 0;
   for (const char* world : {"env1.scene", "env2.scene"}) {
     const Scene s = scene(world);
-    for (const auto& [name, body] : robots) {
+    for (const auto& robot : robots) {
+      const std::string& name = robot.first;
+      const std::vector<Point2>& body = robot.second;  // (a structured binding cannot be captured in C++17)
       Problem problem = body.empty() ? Problem::point(s, {1, 1}, {9, 9})
                                      : Problem::rigid(s, CollisionRobot::rigid(Robot{"r", [&] {
                                                         Polygon p;
@@ -130,6 +134,44 @@ TEST(Planning, EveryPlannerSolvesTheWriteUpsWorldsWithExactlyFreePaths) {
     }
   }
   std::printf("%d plans, every path exactly free\n", plans);
+}
+
+// The motion a planner asks about is the one checked: OMPL's SE(2) interpolation turns the
+// heading as the collision world does (the shorter way; a half turn exactly keeps the sign of
+// the difference), and an L robot planned through a half turn beside an obstacle has an exactly
+// free path.
+TEST(Planning, HeadingsTurnTheWayTheyAreChecked) {
+  auto space = std::make_shared<ompl::base::SE2StateSpace>();
+  ompl::base::RealVectorBounds bounds(2);
+  bounds.setLow(0);
+  bounds.setHigh(10);
+  space->setBounds(bounds);
+  ompl::base::ScopedState<ompl::base::SE2StateSpace> a(space), b(space), m(space);
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> yaw(-M_PI, M_PI), t(0, 1);
+  std::vector<std::pair<double, double>> pairs{{M_PI / 2, -M_PI / 2}, {-M_PI / 2, M_PI / 2}, {0, -M_PI}, {-M_PI, 0}};
+  for (int i = 0; i < 1000; ++i) pairs.emplace_back(yaw(rng), yaw(rng));
+  for (const auto& [from, to] : pairs) {
+    a->setYaw(from);
+    b->setYaw(to);
+    const double s = t(rng);
+    space->interpolate(a.get(), b.get(), s, m.get());
+    const double ours = from + s * std::remainder(to - from, 2 * M_PI);
+    EXPECT_NEAR(std::remainder(m->getYaw() - ours, 2 * M_PI), 0.0, 1e-12) << from << " -> " << to << " at " << s;
+  }
+  const Scene s = read_scene_file(std::string(CSPACE_TEST_DATA_DIR) + "/half-turn.scene");
+  const Scene l = read_scene_file(std::string(CSPACE_DATA_DIR) + "/robots/l-shape.scene");
+  std::vector<Point2> body;
+  for (const ExactPoint2& v : l.robot->shape.vertices) body.push_back(v.approx());
+  const Problem problem = Problem::rigid(s, CollisionRobot::rigid(*l.robot), Pose2{{5, 5}, M_PI / 2}, Pose2{{5, 5}, -M_PI / 2});
+  for (const char* planner : {"RTP", "RRTConnect"}) {
+    PlanRequest request;
+    request.planner = planner;
+    request.time = 10;
+    const PlanResult r = plan(problem, request);
+    ASSERT_EQ(r.status, PlanStatus::exact) << planner;
+    expect_exactly_free(s, body, r.path, std::string("half turn, ") + planner);
+  }
 }
 
 TEST(Planning, SimplifiedPathsAreNoLongerAndStillFree) {

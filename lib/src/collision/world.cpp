@@ -774,11 +774,11 @@ std::size_t discrete_steps(double distance, double resolution) {
   return std::max<std::size_t>(1, static_cast<std::size_t>(steps));
 }
 
-// The turn from a to b the shorter way, in (-pi, pi].
+// The turn from a to b the shorter way.
 double turn_between(double a, double b) {
-  double d = std::remainder(b - a, 2 * M_PI);
-  if (d <= -M_PI) d += 2 * M_PI;
-  return d;
+  // In [-π, π]; a half turn exactly keeps the sign of b - a, as OMPL's SO(2) interpolation
+  // does (so the motion a planner asks about is the one checked).
+  return std::remainder(b - a, 2 * M_PI);
 }
 
 Pose2 between(const Pose2& a, const Pose2& b, double s) {

@@ -38,7 +38,6 @@
 #include <ompl/geometric/planners/rrt/RRTXstatic.h>
 #include <ompl/geometric/planners/rrt/RRTsharp.h>
 #include <ompl/geometric/planners/rrt/RRTstar.h>
-#include <ompl/geometric/planners/rrt/SORRTstar.h>
 #include <ompl/geometric/planners/rrt/TRRT.h>
 #include <ompl/geometric/planners/sbl/SBL.h>
 #include <ompl/geometric/planners/stride/STRIDE.h>
@@ -54,11 +53,10 @@ namespace og = ompl::geometric;
 
 namespace {
 
-// The difference b - a of two angles, the shorter way round, in (-pi, pi].
+// The difference b - a of two angles, the shorter way round.
 double wrapped(double a, double b) {
-  double d = std::remainder(b - a, 2 * M_PI);
-  if (d <= -M_PI) d += 2 * M_PI;
-  return d;
+  // In [-π, π]; a half turn exactly keeps the sign of b - a (as the collision world turns).
+  return std::remainder(b - a, 2 * M_PI);
 }
 
 double wrap(double a) {
@@ -212,7 +210,10 @@ void from_state(const Problem& problem, const State& in, ob::State* out) {
   if (problem.kind() == RobotKind::rigid) {
     auto* se2 = out->as<ob::SE2StateSpace::StateType>();
     se2->setXY(in[0], in[1]);
-    se2->setYaw(wrap(in[2]));
+    // OMPL's SO(2) bounds are [-π, π): a heading of π is -π there.
+    double yaw = std::remainder(in[2], 2 * M_PI);
+    if (yaw >= M_PI) yaw -= 2 * M_PI;
+    se2->setYaw(yaw);
     return;
   }
   auto* r = out->as<ob::RealVectorStateSpace::StateType>();
@@ -288,6 +289,7 @@ void RTP::free_tree() {
   for (Vertex& v : tree_) si_->freeState(v.state);
   tree_.clear();
   roots_ = 0;
+  goal_vertex_.reset();
 }
 
 void RTP::clear() {
@@ -349,6 +351,7 @@ ob::PlannerStatus RTP::solve(const ob::PlannerTerminationCondition& ptc) {
     }
   }
   si_->freeState(sample);
+  goal_vertex_ = solved ? std::optional<std::size_t>(best) : std::nullopt;
   // The path from the root to `best`.
   std::vector<const ob::State*> states;
   for (std::size_t v = best;; v = tree_[v].parent) {
@@ -363,6 +366,7 @@ ob::PlannerStatus RTP::solve(const ob::PlannerTerminationCondition& ptc) {
 
 void RTP::getPlannerData(ob::PlannerData& data) const {
   ob::Planner::getPlannerData(data);
+  if (goal_vertex_) data.addGoalVertex(ob::PlannerDataVertex(tree_[*goal_vertex_].state));
   for (std::size_t i = 0; i < tree_.size(); ++i) {
     if (tree_[i].parent == i) {
       data.addStartVertex(ob::PlannerDataVertex(tree_[i].state));
@@ -383,9 +387,10 @@ Factory make() {
   return [](const ob::SpaceInformationPtr& si) { return std::make_shared<P>(si); };
 }
 
-// Every geometric planner of OMPL 1.5.2 that solves these problems, but two: SST (no exact
-// solution on env1 in 2 s: it reaches the goal only approximately) and LazyLBTRRT (fails an
-// assertion in OMPL's LPAstarOnGraph::removeEdge and aborts, on env1). Not the multi-threaded
+// Every geometric planner of OMPL 1.5.2 that solves these problems, but three: SST (no exact
+// solution on env1 in 2 s: it reaches the goal only approximately), LazyLBTRRT (fails an
+// assertion in OMPL's LPAstarOnGraph::removeEdge and aborts, on env1) and SORRTstar (ignores
+// the time limit and runs on when the straight line from start to goal is free). Not the multi-threaded
 // ones (pRRT, pSBL), CForest, the quotient-space, experience and XXL planners (they need set-up
 // beyond a state space), nor the control-based ones.
 const std::vector<std::pair<std::string, Factory>>& factories() {
@@ -417,7 +422,6 @@ const std::vector<std::pair<std::string, Factory>>& factories() {
       {"RRTXstatic", make<og::RRTXstatic>()},
       {"RTP", make<RTP>()},
       {"SBL", make<og::SBL>()},
-      {"SORRTstar", make<og::SORRTstar>()},
       {"SPARS", make<og::SPARS>()},
       {"SPARStwo", make<og::SPARStwo>()},
       {"STRIDE", make<og::STRIDE>()},

@@ -24,9 +24,8 @@ namespace og = ompl::geometric;
 namespace {
 
 double wrapped(double a, double b) {
-  double d = std::remainder(b - a, 2 * M_PI);
-  if (d <= -M_PI) d += 2 * M_PI;
-  return d;
+  // In [-π, π]; a half turn exactly keeps the sign of b - a (as the collision world turns).
+  return std::remainder(b - a, 2 * M_PI);
 }
 
 std::string shortest(double v) {
@@ -64,6 +63,15 @@ void check_ends(const Problem& p) {
   for (const auto& [what, s] : {std::pair<const char*, const State*>{"start", &p.start()}, {"goal", &p.goal()}}) {
     for (double v : *s) {
       if (!std::isfinite(v)) throw InvalidArgument(std::string("the ") + what + " is not finite");
+    }
+    if (p.kind() != RobotKind::chain) {
+      const Box2& b = p.bounds();
+      const double x = (*s)[0], y = (*s)[1];
+      if (!(x >= b.min.x() && x <= b.max.x() && y >= b.min.y() && y <= b.max.y())) {
+        throw InvalidArgument(std::string("the ") + what + " " + text(*s, p.kind()) + " lies outside the planning bounds (" +
+                              shortest(b.min.x()) + ", " + shortest(b.min.y()) + ") to (" + shortest(b.max.x()) + ", " +
+                              shortest(b.max.y()) + ")");
+      }
     }
     const CollisionHit hit = p.collides(*s);
     if (hit.colliding) {
@@ -193,7 +201,8 @@ bool seed_ompl(std::uint64_t seed) {
 }
 
 PlanResult plan(const Problem& problem, const PlanRequest& request) {
-  if (!(request.time > 0) || !std::isfinite(request.time)) throw InvalidArgument("the planning time must be a positive number of seconds");
+  // (OMPL adds the limit to a clock time point: beyond about 1e9 s it overflows and stops at once.)
+  if (!(request.time > 0 && request.time <= 1e6)) throw InvalidArgument("the planning time must be a number of seconds in (0, 1e6]");
   PlanResult out;
   out.planner = request.planner;
   if (request.seed) out.seeded = seed_ompl(*request.seed);
@@ -211,7 +220,7 @@ PlanResult plan(const Problem& problem, const PlanRequest& request) {
     bool ok = false;
     try {
       ok = planner->params().setParam(key, value);
-    } catch (const InvalidArgument&) {
+    } catch (const std::exception&) {  // our setters' InvalidArgument, OMPL's own exceptions
       ok = false;
     }
     if (!ok) throw InvalidArgument("planner " + request.planner + ": bad value '" + value + "' for parameter '" + key + "'");
@@ -271,10 +280,18 @@ PlanResult plan(const Problem& problem, const PlanRequest& request) {
     out.path = states_of(path);
     out.length = length_of(out.path);
   }
-  // Whatever mode planned, the path is re-checked with the certified check.
+  out.goal_distance = problem.distance(out.path.back(), problem.goal());
+  // Whatever mode planned, the path is re-checked with the certified check; a path that fails
+  // it (a discrete check stepped through a thin obstacle) is not reported as a solution.
   out.certified = true;
   for (std::size_t i = 1; i < out.path.size() && out.certified; ++i) {
     out.certified = problem.motion_valid(out.path[i - 1], out.path[i], MotionCheck::certified, 0.01).valid;
+  }
+  if (!out.certified) {
+    out.rejected_path = std::move(out.path);
+    out.path.clear();
+    out.status = PlanStatus::none;
+    out.length = out.unsimplified_length = 0;
   }
   return out;
 }

@@ -15,6 +15,7 @@
 #include <atomic>
 #include <cstddef>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -113,6 +114,7 @@ class CSPACE_PLANNING_EXPORT RTP : public ompl::base::Planner {
   void free_tree();
   std::vector<Vertex> tree_;
   std::size_t roots_ = 0;
+  std::optional<std::size_t> goal_vertex_;  // the vertex that reached the goal
   double goal_bias_ = 0.05;
   std::size_t iterations_ = 0;
   ompl::base::StateSamplerPtr sampler_;

@@ -88,7 +88,7 @@ CSPACE_PLANNING_EXPORT const char* to_string(PlanStatus status);
 /// What to plan with.
 struct PlanRequest {
   std::string planner = "RRTConnect";  ///< a name of planner_names()
-  double time = 1.0;                   ///< seconds the planner may run
+  double time = 1.0;                   ///< seconds the planner may run, in (0, 1e6]
   /// Seed of OMPL's random generators. OMPL 1.5 takes a seed only before its first generator
   /// exists, so it applies to the first plan of a process only (plan() reports whether it did).
   std::optional<std::uint64_t> seed;
@@ -100,8 +100,9 @@ struct PlanRequest {
   std::map<std::string, std::string> parameters;  ///< planner parameters by name (e.g. RTP's goal_bias)
 };
 
-/// A plan. Every path returned is re-checked motion by motion with the certified check before it
-/// is reported: `certified` says whether it passed (a discrete plan can step over a thin wall).
+/// A plan. Every path is re-checked motion by motion with the certified check before it is
+/// reported; one that fails (a discrete plan can step over a thin wall) is not: the status is
+/// then none and the path is in `rejected_path`.
 struct PlanResult {
   PlanStatus status = PlanStatus::none;
   std::string planner;
@@ -112,6 +113,10 @@ struct PlanResult {
   double unsimplified_length = 0.0;  ///< before simplification (= length without it)
   std::vector<State> unsimplified_path;  ///< the planner's path before simplification (= path without it)
   bool certified = false;        ///< the path passed the certified re-check
+  double goal_distance = 0.0;    ///< from the path's last state to the goal (0 when exact), space metric
+  /// The planner's path when it failed the certified re-check (status is then none and `path`
+  /// empty): a discrete plan that stepped through a thin obstacle.
+  std::vector<State> rejected_path;
   std::size_t graph_states = 0;  ///< vertices of the planner's graph
   std::size_t graph_edges = 0;   ///< edges of the planner's graph
   std::size_t state_checks = 0;  ///< state validity checks made while planning
