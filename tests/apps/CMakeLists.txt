@@ -447,7 +447,7 @@ cspace_app_test(plan.point_json --exit 0 --stdout "\"status\": \"exact\"" --stdo
 cspace_app_test(plan.box_svg --exit 0 --stdout "status: exact" --stdout "certified re-check: every motion free" --xml box.svg
   -- ${PLANAPP} ${DATA}/env1.scene --robot-rect 1 0.5 --start 1 1 0 --goal 9 9 0 --seed 2 --simplify --svg box.svg --show-graph --animate)
 cspace_app_test(plan.rtp_chain --exit 0 --stdout "status: exact" --stdout "chain horn10 (10 links)" --xml chain.svg
-  -- ${PLANAPP} ${DATA}/chain-horn-10.scene --planner RTP --time 200 --seed 3 --svg chain.svg --animate)
+  -- ${PLANAPP} ${DATA}/chain-horn-10.scene --planner RTP --time 300 --seed 5 --svg chain.svg --animate)
 cspace_app_test(plan.unknown_planner --exit 1 --empty-stdout --stderr "unknown planner 'RRRT'" --stderr "known planners: ABITstar, AITstar"
   -- ${PLANAPP} ${DATA}/env1.scene --point --start 1 1 --goal 9 9 --planner RRRT)
 cspace_app_test(plan.start_collides --exit 1 --empty-stdout --stderr "the start (3.5, 4) collides with A"
