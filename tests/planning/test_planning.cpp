@@ -17,6 +17,7 @@
 #include <Eigen/Geometry>
 
 #include <cmath>
+#include <cstdlib>
 #include <cstdio>
 #include <optional>
 #include <random>
@@ -85,15 +86,27 @@ void expect_exactly_free(const Scene& s, const std::vector<Point2>& body, const 
   }
 }
 
+// Time limits are for an optimized build; `scripts/test --sanitize` sets CSPACE_TIME_SCALE (the
+// sanitizers make every check several times slower).
+double time_scale() {
+  const char* scale = std::getenv("CSPACE_TIME_SCALE");
+  const double v = scale ? std::atof(scale) : 1.0;
+  return v >= 1 ? v : 1.0;
+}
+
 // Planners that plan until their time is up (asymptotically optimal ones) get a short limit;
 // the others stop at their first solution.
 double time_for(const std::string& planner) {
-  if (planner == "SPARS" || planner == "SPARStwo") return 2.0;
-  for (const char* optimal : {"RRTstar", "InformedRRTstar", "BITstar", "ABITstar", "AITstar", "PRM", "PRMstar",
-                              "LazyPRMstar", "RRTsharp", "RRTXstatic", "LBTRRT", "SPARS", "SPARStwo"}) {
-    if (planner == optimal) return 0.3;
+  double t = 10.0;
+  if (planner == "SPARS" || planner == "SPARStwo") {
+    t = 2.0;
+  } else {
+    for (const char* optimal : {"RRTstar", "InformedRRTstar", "BITstar", "ABITstar", "AITstar", "PRM", "PRMstar",
+                                "LazyPRMstar", "RRTsharp", "RRTXstatic", "LBTRRT"}) {
+      if (planner == optimal) t = 0.3;
+    }
   }
-  return 10.0;
+  return time_scale() * t;
 }
 
 TEST(Planning, EveryPlannerSolvesTheWriteUpsWorldsWithExactlyFreePaths) {
