@@ -77,6 +77,23 @@ inline std::vector<double> joint_degrees(const std::string& option, const std::v
   return out;
 }
 
+/// Each link of `links` at `pose` as drawn: its two ends for a width-0 link, its four corners
+/// (counter-clockwise) otherwise.
+inline std::vector<std::vector<Point2>> link_outlines(const std::vector<ChainLink>& links, const ChainPose& pose) {
+  std::vector<std::vector<Point2>> out;
+  const auto ends = chain_link_ends(links, pose);
+  for (std::size_t i = 0; i < ends.size(); ++i) {
+    const auto& [a, b] = ends[i];
+    if (links[i].width > 0) {
+      const Point2 d = (b - a).normalized(), n = Point2(-d.y(), d.x()) * (links[i].width / 2);
+      out.push_back({a - n, b - n, b + n, a + n});
+    } else {
+      out.push_back({a, b});
+    }
+  }
+  return out;
+}
+
 /// True when the options ask for a chain or the scene has one and no rigid robot was asked for.
 inline bool wants_chain(const Scene& scene, const ChainOptions& o, bool rigid_asked) {
   return !o.links.empty() || (scene.chain.has_value() && !rigid_asked);

@@ -108,13 +108,12 @@ std::string chain_picture(const Options& o, const Scene& scene, const apps::Chos
   const std::string colour = hit.colliding ? "#c0392b" : "#1f618d";
   const SvgStyle line{"none", colour, 2.5, 1.0, ""}, body{colour, colour, 1.0, 0.35, ""}, joint{colour, "white", 1.0, 1.0, ""};
   const auto ends = chain_link_ends(chosen.links, pose);
-  for (std::size_t i = 0; i < ends.size(); ++i) {
-    const auto& [a, b] = ends[i];
-    if (chosen.links[i].width > 0) {
-      const Point2 d = (b - a).normalized(), n = Point2(-d.y(), d.x()) * (chosen.links[i].width / 2);
-      canvas.polygon(SvgLayer::robots, {a - n, b - n, b + n, a + n}, {}, body, "link " + std::to_string(i + 1));
+  const auto rings = apps::link_outlines(chosen.links, pose);
+  for (std::size_t i = 0; i < rings.size(); ++i) {
+    if (rings[i].size() > 2) {
+      canvas.polygon(SvgLayer::robots, rings[i], {}, body, "link " + std::to_string(i + 1));
     } else {
-      canvas.segment(SvgLayer::robots, a, b, line);
+      canvas.segment(SvgLayer::robots, rings[i][0], rings[i][1], line);
     }
   }
   for (const auto& e : ends) canvas.marker(SvgLayer::markers, e.first, 3.0, joint);

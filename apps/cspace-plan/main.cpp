@@ -163,17 +163,7 @@ std::vector<std::vector<Point2>> outlines(const Setup& setup, const pl::State& s
     for (const ExactPoint2& v : setup.rigid->robot.shape.vertices) ring.push_back(turn * v.approx() + Point2(s[0], s[1]));
     out.push_back(ring);
   } else if (setup.kind == pl::RobotKind::chain) {
-    const auto ends = chain_link_ends(setup.chain->links, ChainPose{setup.chain->base, s});
-    for (std::size_t i = 0; i < ends.size(); ++i) {
-      const auto& [a, b] = ends[i];
-      const double w = setup.chain->links[i].width;
-      if (w > 0) {
-        const Point2 d = (b - a).normalized(), n = Point2(-d.y(), d.x()) * (w / 2);
-        out.push_back({a - n, b - n, b + n, a + n});
-      } else {
-        out.push_back({a, b});
-      }
-    }
+    out = apps::link_outlines(setup.chain->links, ChainPose{setup.chain->base, s});
   }
   return out;
 }

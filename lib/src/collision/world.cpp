@@ -381,6 +381,9 @@ struct CollisionWorld::Impl {
   std::optional<CollisionHit> obstacle_hit(Object& part) const;
   // `out` lowered to the part's distance to the nearest obstacle or wall, when nearer.
   void lower_to_nearest(Part& part, Clearance& out) const;
+  // A rigid robot's placed pieces against the walls (every vertex first: the walls may be too
+  // thin for FCL to report) and the obstacles.
+  CollisionHit pieces_hit(std::vector<Part>& parts) const;
   // A chain's placed links against the walls, the obstacles and each other; its clearance.
   CollisionHit chain_hit(PlacedChain& chain) const;
   Clearance chain_clearance(PlacedChain& chain) const;
@@ -545,21 +548,24 @@ std::vector<Part> placed_pieces(const CollisionRobot::Impl& r, const Pose2& pose
 
 }  // namespace
 
-CollisionHit CollisionWorld::collides(const CollisionRobot& robot, const Pose2& pose) const {
-  require_rigid(robot);
-  std::vector<Part> parts = placed_pieces(robot.impl(), pose);
-  // Every vertex against the walls first (they may be too thin for FCL to report).
-  if (impl_->bounds || impl_->enclosed) {
+CollisionHit CollisionWorld::Impl::pieces_hit(std::vector<Part>& parts) const {
+  if (bounds || enclosed) {
     for (const Part& part : parts) {
       for (const Point2& p : part.ring()) {
-        if (auto hit = impl_->wall_hit(p)) return *hit;
+        if (auto hit = wall_hit(p)) return *hit;
       }
     }
   }
   for (Part& part : parts) {
-    if (auto hit = impl_->obstacle_hit(part)) return *hit;
+    if (auto hit = obstacle_hit(part)) return *hit;
   }
   return {};
+}
+
+CollisionHit CollisionWorld::collides(const CollisionRobot& robot, const Pose2& pose) const {
+  require_rigid(robot);
+  std::vector<Part> parts = placed_pieces(robot.impl(), pose);
+  return impl_->pieces_hit(parts);
 }
 
 std::vector<bool> CollisionWorld::collides(const CollisionRobot& robot, const std::vector<Pose2>& poses) const {
@@ -570,9 +576,13 @@ std::vector<bool> CollisionWorld::collides(const CollisionRobot& robot, const st
 }
 
 Clearance CollisionWorld::clearance(const CollisionRobot& robot, const Pose2& pose) const {
-  if (const CollisionHit hit = collides(robot, pose); hit.colliding) return {0.0, hit.obstacle, hit.what};
+  require_rigid(robot);
+  // One placement serves the collision test and the distances (a certified walk asks this at
+  // every step).
+  std::vector<Part> parts = placed_pieces(robot.impl(), pose);
+  if (const CollisionHit hit = impl_->pieces_hit(parts); hit.colliding) return {0.0, hit.obstacle, hit.what};
   Clearance out = unbounded();
-  for (Part& part : placed_pieces(robot.impl(), pose)) impl_->lower_to_nearest(part, out);
+  for (Part& part : parts) impl_->lower_to_nearest(part, out);
   return out;
 }
 

@@ -53,12 +53,6 @@ namespace og = ompl::geometric;
 
 namespace {
 
-// The difference b - a of two angles, the shorter way round.
-double wrapped(double a, double b) {
-  // In [-π, π]; a half turn exactly keeps the sign of b - a (as the collision world turns).
-  return std::remainder(b - a, 2 * M_PI);
-}
-
 double wrap(double a) {
   const double d = std::remainder(a, 2 * M_PI);
   return d <= -M_PI ? d + 2 * M_PI : d;

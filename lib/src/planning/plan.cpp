@@ -23,11 +23,6 @@ namespace og = ompl::geometric;
 
 namespace {
 
-double wrapped(double a, double b) {
-  // In [-π, π]; a half turn exactly keeps the sign of b - a (as the collision world turns).
-  return std::remainder(b - a, 2 * M_PI);
-}
-
 std::string shortest(double v) {
   char buf[64];
   const auto r = std::to_chars(buf, buf + sizeof buf, v == 0 ? 0.0 : v);

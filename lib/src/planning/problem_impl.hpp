@@ -4,10 +4,15 @@
 
 #include <cspace/planning/plan.hpp>
 
+#include <cmath>
 #include <memory>
 #include <optional>
 
 namespace cspace::planning {
+
+/// The turn from angle a to b the shorter way, in [-π, π]; a half turn exactly keeps the sign of
+/// b - a, as the collision world turns and OMPL's SO(2) interpolates.
+inline double wrapped(double a, double b) { return std::remainder(b - a, 2 * M_PI); }
 
 struct Problem::Impl {
   RobotKind kind = RobotKind::point;
