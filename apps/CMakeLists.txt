@@ -31,9 +31,13 @@ add_executable(cspace-plan cspace-plan/main.cpp)
 target_link_libraries(cspace-plan PRIVATE cspace::planning CLI11::CLI11 nlohmann_json::nlohmann_json)
 cspace_set_warnings(cspace-plan)
 
+add_executable(cspace-bench cspace-bench/main.cpp cspace-bench/plots.cpp)
+target_link_libraries(cspace-bench PRIVATE cspace::planning CLI11::CLI11 nlohmann_json::nlohmann_json)
+cspace_set_warnings(cspace-bench)
+
 # Installed apps find the installed library through a run path relative to themselves
 # (bin/../lib), so they start from any prefix without LD_LIBRARY_PATH.
-set(CSPACE_APPS cspace-convert cspace-overlap visgraph cspace-grid cspace-bug cspace-check cspace-plan)
+set(CSPACE_APPS cspace-convert cspace-overlap visgraph cspace-grid cspace-bug cspace-check cspace-plan cspace-bench)
 file(RELATIVE_PATH cspace_bin_to_lib "/prefix/${CMAKE_INSTALL_BINDIR}" "/prefix/${CMAKE_INSTALL_LIBDIR}")
 set_target_properties(${CSPACE_APPS} PROPERTIES INSTALL_RPATH "$ORIGIN/${cspace_bin_to_lib}")
 # `cmake --build build --target cspace_apps`: the library and every app, built in parallel

@@ -100,6 +100,7 @@ find_package(ompl REQUIRED)
 add_library(cspace_planning SHARED
   src/planning/ompl.cpp
   src/planning/plan.cpp
+  src/planning/benchmark.cpp
 )
 add_library(cspace::planning ALIAS cspace_planning)
 generate_export_header(cspace_planning

@@ -62,17 +62,32 @@ double wrap(double a) {
 
 // --- the chain's space -------------------------------------------------------------------
 
-ChainStateSpace::ChainStateSpace(unsigned int links) : ob::RealVectorStateSpace(links) {
+ChainStateSpace::ChainStateSpace(unsigned int links) : ChainStateSpace(std::vector<double>(links, links ? 1.0 / links : 1.0)) {}
+
+ChainStateSpace::ChainStateSpace(std::vector<double> lengths)
+    : ob::RealVectorStateSpace(static_cast<unsigned int>(lengths.size())), lengths_(std::move(lengths)) {
+  for (double l : lengths_) {
+    if (!(l > 0 && std::isfinite(l))) throw InvalidArgument("a chain's link lengths must be positive and finite");
+  }
   setName("Chain" + getName());
   setBounds(-M_PI, M_PI);
 }
 
-double ChainStateSpace::distance(const ob::State* a, const ob::State* b) const {
-  const auto* x = a->as<StateType>();
-  const auto* y = b->as<StateType>();
-  double sum = 0;
-  for (unsigned int i = 0; i < dimension_; ++i) sum += std::fabs(wrapped(x->values[i], y->values[i]));
+double chain_distance(const std::vector<double>& lengths, const double* a, const double* b) {
+  // Σ over the link ends of how far each moves (the base stays put): OMPL's kinematic-chain demo.
+  double ta = 0, tb = 0, dx = 0, dy = 0, sum = 0;
+  for (std::size_t i = 0; i < lengths.size(); ++i) {
+    ta += a[i];
+    tb += b[i];
+    dx += lengths[i] * (std::cos(ta) - std::cos(tb));
+    dy += lengths[i] * (std::sin(ta) - std::sin(tb));
+    sum += std::hypot(dx, dy);
+  }
   return sum;
+}
+
+double ChainStateSpace::distance(const ob::State* a, const ob::State* b) const {
+  return chain_distance(lengths_, a->as<StateType>()->values, b->as<StateType>()->values);
 }
 
 void ChainStateSpace::interpolate(const ob::State* from, const ob::State* to, double t, ob::State* state) const {
@@ -95,8 +110,6 @@ bool ChainStateSpace::equalStates(const ob::State* a, const ob::State* b) const 
   }
   return true;
 }
-
-double ChainStateSpace::getMaximumExtent() const { return M_PI * dimension_; }
 
 void ChainStateSpace::registerProjections() {
   if (!hasDefaultProjection()) ob::RealVectorStateSpace::registerProjections();
@@ -176,7 +189,9 @@ ob::StateSpacePtr state_space(const Problem& problem) {
       return space;
     }
     case RobotKind::chain: {
-      auto space = std::make_shared<ChainStateSpace>(static_cast<unsigned int>(problem.dimension()));
+      std::vector<double> lengths;
+      for (const ChainLink& l : problem.robot().links()) lengths.push_back(l.length);
+      auto space = std::make_shared<ChainStateSpace>(lengths);
       space->registerDefaultProjection(std::make_shared<TipProjection>(space.get(), problem));
       return space;
     }
@@ -234,9 +249,62 @@ double ValidityChecker::clearance(const ob::State* state) const {
 MotionValidator::MotionValidator(const ob::SpaceInformationPtr& si, Problem problem, MotionCheck mode)
     : ob::MotionValidator(si), problem_(std::move(problem)), mode_(mode) {}
 
-MotionResult MotionValidator::check(const ob::State* s1, const ob::State* s2) const {
-  const double resolution = si_->getStateValidityCheckingResolution() * si_->getMaximumExtent();
-  MotionResult r = problem_.motion_valid(to_state(problem_, s1), to_state(problem_, s2), mode_, resolution);
+bool MotionValidator::free(const ob::State* s, std::size_t& checks) const {
+  ++checks;
+  return si_->satisfiesBounds(s) && !problem_.collides(to_state(problem_, s)).colliding;
+}
+
+MotionResult MotionValidator::discrete(const ob::State* s1, const ob::State* s2, bool in_order) const {
+  // OMPL's DiscreteMotionValidator, over our collision checks: the end state first, then the
+  // states between, nd = validSegmentCount apart in the space's metric; bisection order when only
+  // the verdict is wanted, in order from s1 when the last valid state is.
+  MotionResult r;
+  r.valid = true;
+  r.last_valid = 1.0;
+  const ob::StateSpacePtr& space = si_->getStateSpace();
+  const unsigned int nd = space->validSegmentCount(s1, s2);
+  ob::State* test = si_->allocState();
+  if (in_order) {
+    for (unsigned int j = 1; j <= nd && r.valid; ++j) {
+      const ob::State* at = s2;
+      if (j < nd) {
+        space->interpolate(s1, s2, static_cast<double>(j) / nd, test);
+        at = test;
+      }
+      if (!free(at, r.checks)) {
+        r.valid = false;
+        r.last_valid = static_cast<double>(j - 1) / nd;
+      }
+    }
+  } else if (!free(s2, r.checks)) {
+    r.valid = false;
+    r.last_valid = 0.0;
+  } else if (nd > 1) {
+    std::vector<std::pair<unsigned int, unsigned int>> queue{{1, nd - 1}};
+    for (std::size_t k = 0; k < queue.size() && r.valid; ++k) {
+      const auto [lo, hi] = queue[k];
+      const unsigned int mid = (lo + hi) / 2;
+      space->interpolate(s1, s2, static_cast<double>(mid) / nd, test);
+      if (!free(test, r.checks)) {
+        r.valid = false;
+        r.last_valid = 0.0;  // not known in this order
+      }
+      if (lo < mid) queue.emplace_back(lo, mid - 1);
+      if (hi > mid) queue.emplace_back(mid + 1, hi);
+    }
+  }
+  si_->freeState(test);
+  return r;
+}
+
+MotionResult MotionValidator::check(const ob::State* s1, const ob::State* s2, bool need_last_valid) const {
+  MotionResult r;
+  if (mode_ == MotionCheck::discrete) {
+    r = discrete(s1, s2, need_last_valid);
+  } else {
+    const double resolution = si_->getStateValidityCheckingResolution() * si_->getMaximumExtent();
+    r = problem_.motion_valid(to_state(problem_, s1), to_state(problem_, s2), mode_, resolution);
+  }
   ++motions_;
   states_ += r.checks;
   if (r.valid) ++valid_;
@@ -244,10 +312,10 @@ MotionResult MotionValidator::check(const ob::State* s1, const ob::State* s2) co
   return r;
 }
 
-bool MotionValidator::checkMotion(const ob::State* s1, const ob::State* s2) const { return check(s1, s2).valid; }
+bool MotionValidator::checkMotion(const ob::State* s1, const ob::State* s2) const { return check(s1, s2, false).valid; }
 
 bool MotionValidator::checkMotion(const ob::State* s1, const ob::State* s2, std::pair<ob::State*, double>& last_valid) const {
-  const MotionResult r = check(s1, s2);
+  const MotionResult r = check(s1, s2, true);
   if (!r.valid) {
     last_valid.second = r.last_valid;
     if (last_valid.first != nullptr) si_->getStateSpace()->interpolate(s1, s2, r.last_valid, last_valid.first);

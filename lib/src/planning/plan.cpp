@@ -167,9 +167,9 @@ double Problem::distance(const State& a, const State& b) const {
     case RobotKind::point: return std::hypot(b[0] - a[0], b[1] - a[1]);
     case RobotKind::rigid: return std::hypot(b[0] - a[0], b[1] - a[1]) + 0.5 * std::fabs(wrapped(a[2], b[2]));
     case RobotKind::chain: {
-      double sum = 0;
-      for (std::size_t i = 0; i < a.size(); ++i) sum += std::fabs(wrapped(a[i], b[i]));
-      return sum;
+      std::vector<double> lengths;
+      for (const ChainLink& l : impl_->robot->links()) lengths.push_back(l.length);
+      return chain_distance(lengths, a.data(), b.data());
     }
   }
   return 0;

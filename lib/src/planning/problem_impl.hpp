@@ -7,12 +7,16 @@
 #include <cmath>
 #include <memory>
 #include <optional>
+#include <vector>
 
 namespace cspace::planning {
 
 /// The turn from angle a to b the shorter way, in [-π, π]; a half turn exactly keeps the sign of
 /// b - a, as the collision world turns and OMPL's SO(2) interpolates.
 inline double wrapped(double a, double b) { return std::remainder(b - a, 2 * M_PI); }
+
+/// The chain metric of ChainStateSpace: Σ over the link ends of how far each end moves.
+double chain_distance(const std::vector<double>& lengths, const double* a, const double* b);
 
 struct Problem::Impl {
   RobotKind kind = RobotKind::point;

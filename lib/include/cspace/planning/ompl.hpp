@@ -22,19 +22,27 @@
 namespace cspace::planning {
 
 /// The joint space of a planar chain as OMPL's kinematic-chain demo defines it: n joint angles
-/// in [-π, π]; the distance is Σ |Δjoint| with each difference taken the shorter way round, and
-/// interpolation turns every joint the shorter way (wrapping at ±π).
+/// in [-π, π]; the distance is Σ over the link ends of how far each end moves in the plane (the
+/// demo's metric, here with each link's own length); interpolation turns every joint the shorter
+/// way (wrapping at ±π); the maximum extent is the joint box's diagonal, 2π√n (OMPL's default,
+/// which the demo keeps), so the discrete check's resolution means what it means in the demo.
 class CSPACE_PLANNING_EXPORT ChainStateSpace : public ompl::base::RealVectorStateSpace {
  public:
+  /// n links of length 1/n (the demo's chain).
   explicit ChainStateSpace(unsigned int links);
+  /// Links of these lengths (InvalidArgument unless each is positive and finite).
+  explicit ChainStateSpace(std::vector<double> lengths);
   double distance(const ompl::base::State* a, const ompl::base::State* b) const override;
   void interpolate(const ompl::base::State* from, const ompl::base::State* to, double t,
                    ompl::base::State* state) const override;
   void enforceBounds(ompl::base::State* state) const override;
   bool equalStates(const ompl::base::State* a, const ompl::base::State* b) const override;
-  double getMaximumExtent() const override;
   /// Keeps a default projection registered before setup (RealVectorStateSpace's would replace it).
   void registerProjections() override;
+  const std::vector<double>& lengths() const { return lengths_; }
+
+ private:
+  std::vector<double> lengths_;
 };
 
 /// The state space of `problem`: RealVectorStateSpace(2) for a point, SE2StateSpace for a rigid
@@ -62,8 +70,10 @@ class CSPACE_PLANNING_EXPORT ValidityChecker : public ompl::base::StateValidityC
 };
 
 /// A motion validator over the collision world: certified (no collision missed however thin the
-/// obstacle) or discrete (states si->getStateValidityCheckingResolution() × the space's extent
-/// apart, as OMPL's DiscreteMotionValidator). Counts motions and the states they examined.
+/// obstacle) or discrete (OMPL's DiscreteMotionValidator: the end state, then the
+/// space->validSegmentCount(s1, s2) - 1 states between, in the space's own metric, so states
+/// si->getStateValidityCheckingResolution() × the space's extent apart). Counts motions and the
+/// states they examined.
 class CSPACE_PLANNING_EXPORT MotionValidator : public ompl::base::MotionValidator {
  public:
   MotionValidator(const ompl::base::SpaceInformationPtr& si, Problem problem, MotionCheck mode);
@@ -74,7 +84,9 @@ class CSPACE_PLANNING_EXPORT MotionValidator : public ompl::base::MotionValidato
   std::size_t states() const { return states_.load(); }
 
  private:
-  MotionResult check(const ompl::base::State* s1, const ompl::base::State* s2) const;
+  MotionResult check(const ompl::base::State* s1, const ompl::base::State* s2, bool need_last_valid) const;
+  MotionResult discrete(const ompl::base::State* s1, const ompl::base::State* s2, bool in_order) const;
+  bool free(const ompl::base::State* s, std::size_t& checks) const;
   Problem problem_;
   MotionCheck mode_;
   mutable std::atomic<std::size_t> motions_{0};

@@ -64,7 +64,8 @@ class CSPACE_PLANNING_EXPORT Problem {
   /// positions, the heading and joints the shorter way round).
   MotionResult motion_valid(const State& a, const State& b, MotionCheck mode, double resolution) const;
   /// The length of the straight motion in the planning space's metric: Euclidean for a point,
-  /// |Δp| + 0.5 |Δθ| for SE(2) (OMPL's), Σ |Δjoint| (wrapped) for a chain.
+  /// |Δp| + 0.5 |Δθ| for SE(2) (OMPL's), Σ over the link ends of how far each moves for a chain
+  /// (OMPL's kinematic-chain demo's).
   double distance(const State& a, const State& b) const;
 
   struct Impl;  ///< private
