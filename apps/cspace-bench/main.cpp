@@ -34,6 +34,7 @@ constexpr double kDegrees = M_PI / 180.0;
 // The write-up's worlds (the same text as data/env1.scene and data/env2.scene; a test compares).
 const char* const kEnv1 =
     "# Environment 1 of the write-up: two rectangles in the 10 x 10 workspace.\n"
+    "# rect NAME x y w h: lower-left corner (x, y), width w, height h.\n"
     "bounds 0 0 10 10\nrect A 3 3 1 4\nrect B 6 5 3 2\nstart 1 1 0\ngoal 9 9 0\n";
 const char* const kEnv2 =
     "# Environment 2 of the write-up: three rectangles in the 10 x 10 workspace.\n"
@@ -585,6 +586,9 @@ int main(int argc, char** argv) {
   CLI::App* point = app.add_subcommand("point", "a point robot in the plane on a scene (records each run's optimality ratio)");
   common(point);
   point->add_option("SCENE", o.scene, "scene file, or env1 / env2 (the write-up's worlds); default: both, in OUT/env1 and OUT/env2");
+  for (CLI::App* sub : {box, point}) {
+    sub->add_option("--write-scene", o.write_scene, "write SCENE's text (env1 / env2: the built-in world) to FILE and exit")->check(apps::file_name());
+  }
   CLI::App* merge = app.add_subcommand("merge", "join the outputs of the shards of one experiment");
   merge->add_option("DIR", o.merge_dirs, "shard output directories")->required()->expected(-1);
   merge->add_option("-o,--out", o.out, "output directory")->required();
@@ -631,6 +635,11 @@ int main(int argc, char** argv) {
       return 0;
     }
     const bool is_point = point->parsed();
+    if (!o.write_scene.empty()) {
+      if (o.scene != "env1" && o.scene != "env2") throw apps::UsageError("--write-scene writes a built-in world: give SCENE env1 or env2");
+      write_file_atomically(o.write_scene, o.scene == "env1" ? kEnv1 : kEnv2);
+      return 0;
+    }
     const pl::BenchmarkRequest request = request_of(o);
     std::vector<Job> jobs;
     if (o.scene.empty()) {

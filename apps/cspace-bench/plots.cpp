@@ -13,7 +13,7 @@ namespace cspace::apps::bench {
 
 namespace {
 
-constexpr double kLeft = 86, kRight = 24, kTop = 44, kBottom = 96, kHeight = 400, kSlot = 96;
+constexpr double kLeft = 86, kRight = 24, kTop = 44, kBottom = 110, kHeight = 420, kSlot = 96;
 
 double quantile(const std::vector<double>& sorted, double p) {
   const double h = (sorted.size() - 1) * p;
@@ -83,7 +83,7 @@ struct Frame {
 };
 
 void open_frame(Frame& f, std::size_t slots, const std::string& title, const std::string& what, const Axis& axis) {
-  f.width = kLeft + kRight + kSlot * std::max<std::size_t>(slots, 3);
+  f.width = kLeft + kRight + kSlot * std::max<std::size_t>(slots, 3);  // room for the legend
   f.svg << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\" version=\"1.1\" width=\"" << num(f.width)
         << "\" height=\"" << num(kHeight) << "\" viewBox=\"0 0 " << num(f.width) << ' ' << num(kHeight) << "\">\n<title>"
         << escape(title) << "</title>\n<rect x=\"0\" y=\"0\" width=\"" << num(f.width) << "\" height=\"" << num(kHeight)
@@ -221,11 +221,13 @@ std::string solved_chart(const std::string& title, const std::vector<Solved>& so
           << "\" fill=\"#5dade2\" stroke=\"#1b4f72\" stroke-width=\"1\"/>\n<rect x=\"" << num(x + 1) << "\" y=\"" << num(yc)
           << "\" width=\"19\" height=\"" << num(y0 - yc) << "\" fill=\"#58d68d\" stroke=\"#186a3b\" stroke-width=\"1\"/>\n";
   }
-  f.svg << "</g>\n<g font-family=\"sans-serif\" font-size=\"11\">\n<rect x=\"" << num(kLeft + 8) << "\" y=\"" << num(kTop - 14)
-        << "\" width=\"10\" height=\"10\" fill=\"#5dade2\" stroke=\"#1b4f72\"/>\n<text x=\"" << num(kLeft + 22) << "\" y=\""
-        << num(kTop - 5) << "\">exact solution (OMPL)</text>\n<rect x=\"" << num(kLeft + 168) << "\" y=\"" << num(kTop - 14)
-        << "\" width=\"10\" height=\"10\" fill=\"#58d68d\" stroke=\"#186a3b\"/>\n<text x=\"" << num(kLeft + 182) << "\" y=\""
-        << num(kTop - 5) << "\">and passed the certified re-check</text>\n</g>\n</svg>\n";
+  // The legend, under the planner names.
+  const double ly = kHeight - 12;
+  f.svg << "</g>\n<g font-family=\"sans-serif\" font-size=\"11\">\n<rect x=\"" << num(kLeft) << "\" y=\"" << num(ly - 9)
+        << "\" width=\"10\" height=\"10\" fill=\"#5dade2\" stroke=\"#1b4f72\"/>\n<text x=\"" << num(kLeft + 14) << "\" y=\""
+        << num(ly) << "\">exact solution (OMPL)</text>\n<rect x=\"" << num(kLeft + 150) << "\" y=\"" << num(ly - 9)
+        << "\" width=\"10\" height=\"10\" fill=\"#58d68d\" stroke=\"#186a3b\"/>\n<text x=\"" << num(kLeft + 164) << "\" y=\""
+        << num(ly) << "\">exact and certified</text>\n</g>\n</svg>\n";
   return f.svg.str();
 }
 

@@ -470,3 +470,49 @@ cspace_app_test(plan.outside_bounds --exit 1 --empty-stdout --stderr "the start 
   -- ${PLANAPP} ${DATA}/env1.scene --point --start -1 1 --goal 9 9)
 add_test(NAME app.plan.seed_reproduces
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check-plan-seed.sh ${PLANAPP} ${DATA}/env2.scene --robot-rect 1 0.5 --start 1 1 0 --goal 9 9 0 --planner RRT)
+
+# cspace-bench: OMPL's log read by ompl_benchmark_statistics, the page in a browser, shards and
+# their merge, the built-in scenes, and every bad input refused before a run starts.
+set(BENCHAPP $<TARGET_FILE:cspace-bench>)
+foreach(check database browser shards)
+  add_test(NAME app.bench.${check}
+    COMMAND ${CSPACE_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check-bench.py ${check} ${BENCHAPP} ${WORK}/bench_${check})
+endforeach()
+add_test(NAME app.bench.scenes
+  COMMAND ${CSPACE_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check-bench.py scenes ${BENCHAPP} ${WORK}/bench_scenes ${DATA})
+set_tests_properties(app.bench.browser PROPERTIES LABELS slow)
+cspace_app_test(bench.help --exit 0 --stdout "Usage" --stdout "chain" --stdout "merge" -- ${BENCHAPP} --help)
+cspace_app_test(bench.chain_help --exit 0 --stdout "--links" --stdout "--shard" --stdout "--planners" -- ${BENCHAPP} chain --help)
+cspace_app_test(bench.no_subcommand --exit 2 --empty-stdout --stderr "a subcommand is required" -- ${BENCHAPP})
+cspace_app_test(bench.unknown_planner --exit 1 --empty-stdout --absent out --stderr "unknown planner 'RRRT'" --stderr "known planners: ABITstar"
+  -- ${BENCHAPP} point env1 --planners RRT,RRRT -o out)
+cspace_app_test(bench.zero_runs --exit 1 --empty-stdout --absent out --stderr "--runs: 0 is not in [1, 1000000]"
+  -- ${BENCHAPP} chain --runs 0 -o out)
+cspace_app_test(bench.zero_time --exit 1 --empty-stdout --absent out --stderr "--time: must be positive, got 0"
+  -- ${BENCHAPP} box env2 --time 0 -o out)
+cspace_app_test(bench.negative_time --exit 1 --empty-stdout --absent out --stderr "--time: must be positive, got -1"
+  -- ${BENCHAPP} box env2 --time -1 -o out)
+cspace_app_test(bench.nan_time --exit 1 --empty-stdout --absent out --stderr "--time: 'nan' is not a number"
+  -- ${BENCHAPP} box env2 --time nan -o out)
+cspace_app_test(bench.shard_3_of_2 --exit 1 --empty-stdout --absent out --stderr "shard 3/2 does not exist: K/M needs 1 <= K <= M"
+  -- ${BENCHAPP} point env1 --shard 3/2 -o out)
+cspace_app_test(bench.shard_0 --exit 1 --empty-stdout --absent out --stderr "shard 0/2 does not exist"
+  -- ${BENCHAPP} point env1 --shard 0/2 -o out)
+cspace_app_test(bench.shard_text --exit 1 --empty-stdout --absent out --stderr "--shard: '2' is not K/M"
+  -- ${BENCHAPP} point env1 --shard 2 -o out)
+cspace_app_test(bench.twice --exit 1 --empty-stdout --absent out --stderr "planner RRT is named twice"
+  -- ${BENCHAPP} point env1 --planners RRT,RRT -o out)
+cspace_app_test(bench.seed_overflow --exit 1 --empty-stdout --absent out --stderr "seeds 4294967290 to 4294967309 go beyond 4294967295"
+  -- ${BENCHAPP} chain --seed 4294967290 -o out)
+cspace_app_test(bench.links_1 --exit 1 --empty-stdout --absent out --stderr "--links: 1 is not in [2, 1000]"
+  -- ${BENCHAPP} chain --links 1 -o out)
+cspace_app_test(bench.missing_scene --exit 1 --empty-stdout --absent out --stderr "nope.scene:1:1: error: cannot open file"
+  -- ${BENCHAPP} box nope.scene -o out)
+cspace_app_test(bench.merge_not_output --exit 1 --empty-stdout --absent out --stderr "not a cspace-bench output directory"
+  -- ${BENCHAPP} merge ${DATA} -o out)
+cspace_app_test(bench.box_env2 --exit 0 --stdout "env2-box: 4 runs" --exists out/index.html --exists out/benchmark.log
+  --exists out/runs.csv --xml out/time.svg --xml out/length.svg --xml out/states.svg --xml out/solved.svg
+  -- ${BENCHAPP} box env2 --planners RRTConnect,RTP --runs 2 --time 5 --simplify -o out)
+cspace_app_test(bench.chain_4 --exit 0 --stdout "chain-horn-4: 2 runs" --exists out/paths/KPIECE1-0000.txt
+  --stderr "KPIECE1 run 1 of 2"
+  -- ${BENCHAPP} chain --links 4 --planners KPIECE1 --runs 2 --time 10 --motion discrete -o out)
