@@ -60,6 +60,11 @@ target_compile_definitions(cspace_planning_tests PRIVATE CSPACE_DATA_DIR="${PROJ
   CSPACE_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 cspace_set_warnings(cspace_planning_tests)
 gtest_discover_tests(cspace_planning_tests DISCOVERY_TIMEOUT 60 TEST_PREFIX planning. PROPERTIES TIMEOUT 1200)
+add_executable(cspace_benchmark_tests planning/test_benchmark.cpp)
+target_link_libraries(cspace_benchmark_tests PRIVATE cspace::planning GTest::gtest_main)
+target_compile_definitions(cspace_benchmark_tests PRIVATE CSPACE_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+cspace_set_warnings(cspace_benchmark_tests)
+gtest_discover_tests(cspace_benchmark_tests DISCOVERY_TIMEOUT 60 TEST_PREFIX planning. PROPERTIES TIMEOUT 1200)
 
 if(CSPACE_BUILD_APPS)
   add_subdirectory(apps)
