@@ -20,7 +20,13 @@
 #include <iostream>
 #include <map>
 #include <optional>
+#include <regex>
+#include <set>
 #include <sstream>
+
+#include <unistd.h>
+#include <cerrno>
+#include <cstring>
 
 namespace {
 
@@ -110,13 +116,16 @@ struct Options {
   apps::RobotOptions robot;
   // merge
   std::vector<std::string> merge_dirs;
+  std::vector<std::string> start, goal;  ///< box / point: X Y [THETA]
 };
 
 unsigned whole(const std::string& option, const std::string& text, unsigned long lo, unsigned long hi) {
   std::size_t used = 0;
   unsigned long v = 0;
   try {
-    if (text.empty() || text[0] == '-' || text[0] == '+') throw std::invalid_argument("sign");
+    if (text.empty() || !std::all_of(text.begin(), text.end(), [](unsigned char c) { return std::isdigit(c); })) {
+      throw std::invalid_argument("not digits");
+    }
     v = std::stoul(text, &used);
   } catch (const std::exception&) {
     used = 0;
@@ -264,7 +273,8 @@ nlohmann::json to_json(const pl::BenchmarkData& d, pl::RobotKind kind) {
   const pl::BenchmarkRequest& q = d.request;
   nlohmann::json planners = nlohmann::json::array(), runs = nlohmann::json::array();
   for (const pl::BenchmarkPlanner& p : d.planners) {
-    planners.push_back({{"name", p.name}, {"ompl_name", p.ompl_name}, {"common", p.common}, {"setup_info", p.setup_info}});
+    planners.push_back({{"name", p.name}, {"ompl_name", p.ompl_name}, {"common", p.common}, {"setup_info", p.setup_info},
+                        {"progress_names", p.progress_names}});
   }
   for (const pl::BenchmarkRun& r : d.runs) {
     runs.push_back({{"planner", r.planner}, {"run", r.run}, {"seed", r.seed}, {"properties", r.properties}, {"progress", r.progress}, {"path", r.path}});
@@ -320,7 +330,8 @@ pl::BenchmarkData from_json(const nlohmann::json& j, pl::RobotKind& kind) {
   d.total_seconds = j.at("total_seconds").get<double>();
   for (const nlohmann::json& p : j.at("planners")) {
     d.planners.push_back({p.at("name").get<std::string>(), p.at("ompl_name").get<std::string>(),
-                          p.at("common").get<std::map<std::string, std::string>>(), p.at("setup_info").get<std::string>()});
+                          p.at("common").get<std::map<std::string, std::string>>(), p.at("setup_info").get<std::string>(),
+                          p.value("progress_names", std::vector<std::string>{})});
   }
   for (const nlohmann::json& r : j.at("runs")) {
     pl::BenchmarkRun run;
@@ -408,7 +419,6 @@ std::string index_html(const pl::BenchmarkData& d, const std::string& title, con
 
 // Writes DIR's files, all or nothing.
 void write_outputs(const pl::BenchmarkData& d, pl::RobotKind kind, const std::string& dir, const std::string& title) {
-  fs::create_directories(fs::path(dir) / "paths");
   std::vector<std::pair<std::string, std::string>> files;
   files.emplace_back("benchmark.log", pl::ompl_log(d));
   files.emplace_back("runs.csv", runs_csv(d, kind));
@@ -441,7 +451,42 @@ void write_outputs(const pl::BenchmarkData& d, pl::RobotKind kind, const std::st
   paths.reserve(files.size());
   for (const auto& [name, text] : files) paths.push_back((fs::path(dir) / name).string());
   for (std::size_t i = 0; i < files.size(); ++i) views.emplace_back(paths[i], files[i].second);
-  write_files_atomically(views);
+  // The directories this call makes are removed again when the files cannot be written.
+  std::vector<fs::path> made;
+  std::error_code ec;
+  for (fs::path p = fs::path(dir) / "paths"; !p.empty() && !fs::exists(p, ec); p = p.parent_path()) made.push_back(p);
+  try {
+    fs::create_directories(fs::path(dir) / "paths");
+    write_files_atomically(views);
+  } catch (const std::exception& e) {
+    for (const fs::path& p : made) fs::remove(p, ec);  // only when empty
+    if (dynamic_cast<const Error*>(&e)) throw;
+    throw Error("cannot write " + dir + ": " + e.what());
+  }
+  // Path files of an earlier benchmark in DIR would read as this one's: remove them.
+  std::set<std::string> current;
+  for (const pl::BenchmarkRun& r : d.runs) {
+    if (!r.path.empty()) current.insert(fs::path(path_file(r)).filename().string());
+  }
+  const std::regex ours(R"([A-Za-z0-9]+-[0-9]{4,}\.txt)");
+  for (const auto& entry : fs::directory_iterator(fs::path(dir) / "paths", ec)) {
+    const std::string name = entry.path().filename().string();
+    if (entry.is_regular_file(ec) && std::regex_match(name, ours) && !current.count(name)) fs::remove(entry.path(), ec);
+  }
+}
+
+// Fails (before any run) when DIR cannot become an output directory: it, or its nearest
+// existing ancestor, is not a writable directory.
+void check_output_dir(const std::string& dir) {
+  if (dir.empty()) throw InvalidArgument("-o: an empty output directory name");
+  std::error_code ec;
+  fs::path p = fs::absolute(dir, ec);
+  while (!p.empty() && !fs::exists(p, ec)) p = p.parent_path();
+  if (!fs::is_directory(p, ec)) throw Error("cannot write " + dir + ": " + p.string() + " is not a directory");
+  if (::access(p.c_str(), W_OK | X_OK) != 0) throw Error("cannot write " + dir + ": " + p.string() + ": " + std::strerror(errno));
+  if (fs::exists(fs::path(dir) / "paths", ec) && !fs::is_directory(fs::path(dir) / "paths", ec)) {
+    throw Error("cannot write " + dir + ": " + (fs::path(dir) / "paths").string() + " is not a directory");
+  }
 }
 
 std::string title_of(const pl::BenchmarkData& d) {
@@ -453,13 +498,16 @@ void run_job(const Job& job, pl::BenchmarkRequest request, const Options& o) {
   request.problem = job.problem_text;
   request.shortest_length = job.shortest_length;
   pl::check_request(request);
+  check_output_dir(job.dir);
   const bool quiet = o.quiet;
   auto progress = [&](const pl::BenchmarkProgress& p) {
     if (quiet) return;
     auto secs = [](double s) { return shortest(std::round(s * 10) / 10) + " s"; };
-    std::cerr << "cspace-bench: " << job.name << ": " << p.planner << " run " << (p.planner_runs_done + (p.done ? 0 : 1)) << " of "
-              << p.planner_runs << (p.done ? " done" : "") << ", solved " << p.planner_solved << " so far; " << secs(p.elapsed)
-              << " elapsed, about " << secs(p.left) << " left (" << p.runs_done << " of " << p.runs_total << " runs done)\n";
+    const bool sharded = request.shards > 1;
+    std::cerr << "cspace-bench: " << job.name << ": " << p.planner << " run " << p.run + 1 << " of " << request.runs << (p.done ? " done" : "");
+    if (sharded) std::cerr << " (" << p.planner_runs_done + (p.done ? 0 : 1) << " of its " << p.planner_runs << " in this shard)";
+    std::cerr << ", solved " << p.planner_solved << " so far; " << secs(p.elapsed) << " elapsed, about " << secs(p.left) << " left ("
+              << p.runs_done << " of " << p.runs_total << " runs done)\n";
   };
   const pl::BenchmarkData data = pl::run_benchmark(*job.problem, request, progress);
   write_outputs(data, job.kind, job.dir, title_of(data));
@@ -485,13 +533,35 @@ Job scene_job(const std::string& scene_arg, const Options& o, bool point, const 
     text_name = scene_arg;
   } else {
     job.scene = read_scene_file(scene_arg);
+    // The experiment's name goes on one line of OMPL's log, and Planner Arena splits on spaces.
     text_name = fs::path(scene_arg).stem().string();
+    for (char& c : text_name) {
+      if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.')) c = '_';
+    }
   }
   std::ifstream in(scene_arg);
   std::stringstream content;
   content << in.rdbuf();
   const std::string scene_text = scene_arg == "env1" ? kEnv1 : scene_arg == "env2" ? kEnv2 : content.str();
-  if (!job.scene.start || !job.scene.goal) throw InvalidArgument(scene_arg + " has no start and goal");
+  auto placement = [&](const std::vector<std::string>& values, const std::optional<Placement>& from_scene, const char* what) {
+    if (values.empty()) {
+      if (!from_scene) throw apps::UsageError(scene_arg + " has no " + what + ": give --" + what + " X Y [THETA]");
+      return *from_scene;
+    }
+    if (values.size() != 2 && values.size() != 3) throw apps::UsageError(std::string("--") + what + " takes X Y [THETA] (degrees)");
+    Placement out;
+    try {
+      out.position = ExactPoint2{Decimal::parse(values[0]), Decimal::parse(values[1])};
+      if (values.size() == 3) out.theta_degrees = Decimal::parse(values[2]);
+      check_coordinate_range(out.position.x);
+      check_coordinate_range(out.position.y);
+    } catch (const InvalidArgument& e) {
+      throw InvalidArgument(std::string("--") + what + ": " + e.what());
+    }
+    return out;
+  };
+  job.scene.start = placement(o.start, job.scene.start, "start");
+  job.scene.goal = placement(o.goal, job.scene.goal, "goal");
   const Pose2 s = job.scene.start->to_pose(), g = job.scene.goal->to_pose();
   std::string robot_text = "point";
   if (point) {
@@ -519,7 +589,8 @@ Job scene_job(const std::string& scene_arg, const Options& o, bool point, const 
   }
   job.name = text_name + "-" + (point ? "point" : "box");
   job.dir = dir;
-  job.problem_text = "scene " + scene_arg + " (hash " + std::to_string(fnv(scene_text)) + "), robot " + robot_text + ", start " +
+  // The file's name and content, not the path it was given by (shards run in other folders).
+  job.problem_text = "scene " + fs::path(scene_arg).filename().string() + " (hash " + std::to_string(fnv(scene_text)) + "), robot " + robot_text + ", start " +
                      state_text(job.problem->start(), job.kind) + ", goal " + state_text(job.problem->goal(), job.kind);
   return job;
 }
@@ -587,6 +658,8 @@ int main(int argc, char** argv) {
   common(point);
   point->add_option("SCENE", o.scene, "scene file, or env1 / env2 (the write-up's worlds); default: both, in OUT/env1 and OUT/env2");
   for (CLI::App* sub : {box, point}) {
+    sub->add_option("--start", o.start, "start X Y [THETA] (degrees), instead of the scene's")->expected(2, 3);
+    sub->add_option("--goal", o.goal, "goal X Y [THETA] (degrees), instead of the scene's")->expected(2, 3);
     sub->add_option("--write-scene", o.write_scene, "write SCENE's text (env1 / env2: the built-in world) to FILE and exit")->check(apps::file_name());
   }
   CLI::App* merge = app.add_subcommand("merge", "join the outputs of the shards of one experiment");
@@ -596,6 +669,7 @@ int main(int argc, char** argv) {
   return apps::run(app, argc, argv, [&] {
     pl::quiet_ompl(true);
     if (merge->parsed()) {
+      check_output_dir(o.out);
       std::vector<pl::BenchmarkData> shards;
       std::optional<pl::RobotKind> kind;
       for (const std::string& dir : o.merge_dirs) {
@@ -652,6 +726,7 @@ int main(int argc, char** argv) {
       pl::BenchmarkRequest r = request;
       r.name = job.name;
       pl::check_request(r);
+      check_output_dir(job.dir);
     }
     for (const Job& job : jobs) run_job(job, request, o);
     return 0;

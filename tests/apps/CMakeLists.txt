@@ -516,3 +516,9 @@ cspace_app_test(bench.box_env2 --exit 0 --stdout "env2-box: 4 runs" --exists out
 cspace_app_test(bench.chain_4 --exit 0 --stdout "chain-horn-4: 2 runs" --exists out/paths/KPIECE1-0000.txt
   --stderr "KPIECE1 run 1 of 2"
   -- ${BENCHAPP} chain --links 4 --planners KPIECE1 --runs 2 --time 10 --motion discrete -o out)
+cspace_app_test(bench.huge_memory --exit 1 --empty-stdout --absent out --stderr "the memory per run must be a number of MB in (0, 1e9"
+  -- ${BENCHAPP} box env2 --memory 1e14 -o out)
+cspace_app_test(bench.output_is_a_file --exit 1 --empty-stdout --stderr "cannot write ${DATA}/env1.scene/sub: ${DATA}/env1.scene is not a directory"
+  -- ${BENCHAPP} point env1 --runs 1 --time 1 -o ${DATA}/env1.scene/sub)
+cspace_app_test(bench.start_goal_options --exit 0 --stdout "env1-point: 2 runs" --exists out/runs.csv
+  -- ${BENCHAPP} point ${DATA}/env1.scene --start 1 1 --goal 9 4 --planners RRTConnect --runs 2 --time 2 -q -o out)

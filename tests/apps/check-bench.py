@@ -35,14 +35,19 @@ def bench(binary, *args):
     return r
 
 
-def point_bench(binary, out, *extra):
-    return bench(binary, "point", "env1", "--planners", PLANNERS, "--runs", str(RUNS), "--time", "2", "--seed", "7",
+def point_bench(binary, out, *extra, planners=PLANNERS, time="2"):
+    return bench(binary, "point", "env1", "--planners", planners, "--runs", str(RUNS), "--time", time, "--seed", "7",
                  "-q", "-o", out, *extra)
+
+
+# For the database: planners with progress properties too (PRM, RRTstar: OMPL samples them during
+# each run), and RRTstar runs to its limit.
+DB_PLANNERS = "RRTConnect,RTP,KPIECE1,PRM,RRTstar"
 
 
 def database(binary, work):
     out = os.path.join(work, "db")
-    point_bench(binary, out)
+    point_bench(binary, out, planners=DB_PLANNERS, time="0.5")
     db = os.path.join(work, "benchmark.db")
     if os.path.exists(db):
         os.remove(db)
@@ -61,11 +66,19 @@ def database(binary, work):
             fail(f"the runs table has no column {want}: {columns}")
     planners = dict(c.execute("select id, name from plannerConfigs"))
     names = sorted(planners.values())
-    if names != sorted("geometric_" + p for p in PLANNERS.split(",")):
+    if names != sorted("geometric_" + p for p in DB_PLANNERS.split(",")):
         fail(f"planner configurations {names}")
     total = c.execute("select count(*) from runs").fetchone()[0]
-    if total != RUNS * len(PLANNERS.split(",")):
-        fail(f"{total} runs in the database, want {RUNS * len(PLANNERS.split(','))}")
+    if total != RUNS * len(DB_PLANNERS.split(",")):
+        fail(f"{total} runs in the database, want {RUNS * len(DB_PLANNERS.split(','))}")
+    # Progress samples: RRTstar's best cost over time, in the progress table.
+    progress_columns = [row[1] for row in c.execute("pragma table_info(progress)")]
+    for want in ["runid", "time", "best_cost", "iterations"]:
+        if want not in progress_columns:
+            fail(f"the progress table has no column {want}: {progress_columns}")
+    samples = c.execute("select count(*) from progress").fetchone()[0]
+    if samples < RUNS:
+        fail(f"{samples} progress samples")
     # Run i of every planner used seed 7 + i; each run's values match runs.csv.
     with open(os.path.join(out, "runs.csv"), newline="") as f:
         rows = list(csv.DictReader(f))
@@ -84,12 +97,12 @@ def database(binary, work):
             if status == 6 and not os.path.exists(os.path.join(out, row["path_file"])):
                 fail(f"{name} seed {seed}: no path file {row['path_file']}")
     exp = [(n, r, t, int(s)) for n, r, t, s in c.execute("select name, runcount, timelimit, seed from experiments")]
-    if exp != [("env1-point", RUNS, 2.0, 7)]:
+    if exp != [("env1-point", RUNS, 0.5, 7)]:
         fail(f"experiments table {exp}")
     ratios = [r for (r,) in c.execute("select optimality_ratio from runs where status = 6")]
     if not ratios or min(ratios) < 1 - 1e-9:
         fail(f"optimality ratios {ratios}: each is at least 1 (the exact shortest length is the least)")
-    print(f"ok: {total} runs, {len(columns)} run columns, planners {names}")
+    print(f"ok: {total} runs, {len(columns)} run columns, {samples} progress samples, planners {names}")
 
 
 def chromium(page, work):

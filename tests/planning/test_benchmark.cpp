@@ -14,6 +14,7 @@
 #include <ompl/base/SpaceInformation.h>
 
 #include <cmath>
+#include <functional>
 #include <random>
 #include <set>
 #include <sstream>
@@ -117,6 +118,31 @@ TEST(Benchmark, ShardsPartitionTheRunsAndMergeToTheSingleRun) {
   other = parts[1];
   other.request.problem = "another scene";
   EXPECT_THROW(merge_benchmarks({parts[0], other}), InvalidArgument);
+  // Records that do not hold together.
+  auto refused = [&](const std::function<void(BenchmarkData&)>& spoil, const std::string& words) {
+    BenchmarkData bad = parts[1];
+    spoil(bad);
+    try {
+      merge_benchmarks({parts[0], bad});
+      ADD_FAILURE() << "merged; wanted: " << words;
+    } catch (const InvalidArgument& e) {
+      EXPECT_NE(std::string(e.what()).find(words), std::string::npos) << e.what();
+    }
+  };
+  refused([](BenchmarkData& d) { d.runs[0].run = 7; }, "beyond the experiment's 5 runs");
+  refused([](BenchmarkData& d) { d.runs[0].planner = "Bogus"; }, "not a planner of the experiment");
+  refused([](BenchmarkData& d) { d.runs[0].seed += 1; }, "has seed");
+  refused([](BenchmarkData& d) { d.runs[0].properties["seed INTEGER"] = "999"; }, "disagree on the seed");
+  refused([](BenchmarkData& d) { d.planners.pop_back(); }, "planner records do not match");
+  refused([](BenchmarkData& d) { d.request.time = -5; }, "time per run");
+  refused([](BenchmarkData& d) { d.runs.push_back(d.runs[0]); }, "there twice");
+  // parts[1] is shard 1/2: runs dealt round-robin, so run 1 of the first planner is shard 2's.
+  refused([](BenchmarkData& d) {
+    d.runs[0].run = 1;
+    d.runs[0].seed = 12;
+    d.runs[0].properties["seed INTEGER"] = "12";
+  },
+          "not this shard's");
 }
 
 TEST(Benchmark, CountsAddUpAndPathsAreCertified) {

@@ -30,7 +30,7 @@ namespace ot = ompl::tools;
 namespace {
 
 // The planner a Benchmark runs: the requested planner inside, so that the collision-check
-// counts and the unsimplified path can be read the moment solve() returns (OMPL's Benchmark
+// counts can be read the moment solve() returns (OMPL's Benchmark
 // checks and simplifies the path before its post-run event, which would count those checks too).
 class Recorded : public ob::Planner {
  public:
@@ -157,6 +157,7 @@ OneRun run_once(const Problem& problem, const BenchmarkRequest& request, const s
   const ot::Benchmark::PlannerExperiment& pe = exp.planners[0];
   out.run.properties = pe.runs[0];
   if (!pe.runsProgressData.empty()) out.run.progress = pe.runsProgressData[0];
+  out.planner.progress_names = pe.progressPropertyNames;
   out.planner.name = name;
   out.planner.ompl_name = pe.name;
   out.planner.common = pe.common;
@@ -204,12 +205,14 @@ void check_request(const BenchmarkRequest& r) {
   }
   if (r.runs < 1) throw InvalidArgument("the number of runs must be at least 1");
   if (!(r.time > 0 && r.time <= 1e6)) throw InvalidArgument("the time per run must be a number of seconds in (0, 1e6]");
-  if (!(r.memory > 0 && std::isfinite(r.memory))) throw InvalidArgument("the memory per run must be a positive number of MB");
+  // (OMPL turns MB into bytes in a size_t: beyond about 1.7e13 MB it wraps and stops runs at once.)
+  if (!(r.memory > 0 && r.memory <= 1e9)) throw InvalidArgument("the memory per run must be a number of MB in (0, 1e9]");
   if (r.seed < 1) throw InvalidArgument("the seed must be at least 1");
   if (static_cast<std::uint64_t>(r.seed) + r.runs - 1 > 4294967295ULL) {
     throw InvalidArgument("seeds " + std::to_string(r.seed) + " to " + std::to_string(static_cast<std::uint64_t>(r.seed) + r.runs - 1) +
                           " go beyond 4294967295 (OMPL's seeds are 32-bit)");
   }
+  if (r.shards > 1000000) throw InvalidArgument("at most 1000000 shards");
   if (r.shards < 1 || r.shard < 1 || r.shard > r.shards) {
     throw InvalidArgument("shard " + std::to_string(r.shard) + "/" + std::to_string(r.shards) + " does not exist: K/M needs 1 <= K <= M");
   }
@@ -283,6 +286,11 @@ BenchmarkData run_benchmark(const Problem& problem, const BenchmarkRequest& requ
       b.ompl_name = "geometric_" + planner->getName();
       planner->params().getParams(b.common);
       setup.getSpaceInformation()->params().getParams(b.common);
+      if (!planner->getPlannerProgressProperties().empty()) {
+        b.progress_names.push_back("time REAL");
+        for (const auto& [key, f] : planner->getPlannerProgressProperties()) b.progress_names.push_back(key);
+        std::sort(b.progress_names.begin(), b.progress_names.end());
+      }
       data.planners.push_back(b);
     }
   }
@@ -290,8 +298,37 @@ BenchmarkData run_benchmark(const Problem& problem, const BenchmarkRequest& requ
   return data;
 }
 
+namespace {
+
+// A record that holds together: its request is valid, its planner records are the request's
+// planners, and each run is one of its shard's runs with its seed.
+void check_record(const BenchmarkData& d) {
+  const BenchmarkRequest& q = d.request;
+  check_request(q);
+  const std::string shard = "shard " + std::to_string(q.shard) + "/" + std::to_string(q.shards);
+  if (d.planners.size() != q.planners.size()) throw InvalidArgument(shard + ": planner records do not match the planners requested");
+  for (std::size_t p = 0; p < q.planners.size(); ++p) {
+    if (d.planners[p].name != q.planners[p]) throw InvalidArgument(shard + ": planner record " + d.planners[p].name + " is not " + q.planners[p]);
+  }
+  std::set<std::pair<std::string, unsigned>> seen;
+  for (const BenchmarkRun& r : d.runs) {
+    const auto at = std::find(q.planners.begin(), q.planners.end(), r.planner);
+    if (at == q.planners.end()) throw InvalidArgument(shard + ": a run of " + r.planner + ", not a planner of the experiment");
+    const std::string which = shard + ": run " + std::to_string(r.run) + " of " + r.planner;
+    if (r.run >= q.runs) throw InvalidArgument(which + " is beyond the experiment's " + std::to_string(q.runs) + " runs");
+    if (!in_shard(static_cast<std::size_t>(at - q.planners.begin()), r.run, q)) throw InvalidArgument(which + " is not this shard's");
+    if (r.seed != q.seed + r.run) throw InvalidArgument(which + " has seed " + std::to_string(r.seed) + ", not " + std::to_string(q.seed + r.run));
+    const auto seed = r.properties.find("seed INTEGER");
+    if (seed == r.properties.end() || seed->second != std::to_string(r.seed)) throw InvalidArgument(which + ": its log properties disagree on the seed");
+    if (!seen.insert({r.planner, r.run}).second) throw InvalidArgument(which + " is there twice");
+  }
+}
+
+}  // namespace
+
 BenchmarkData merge_benchmarks(const std::vector<BenchmarkData>& shards) {
   if (shards.empty()) throw InvalidArgument("no benchmark outputs to merge");
+  for (const BenchmarkData& d : shards) check_record(d);
   const BenchmarkRequest& first = shards.front().request;
   const std::string sig = signature(first);
   std::vector<bool> have(first.shards, false);
@@ -317,15 +354,16 @@ BenchmarkData merge_benchmarks(const std::vector<BenchmarkData>& shards) {
   for (const BenchmarkData& d : shards) {
     out.start_time_us = std::min(out.start_time_us, d.start_time_us);
     out.total_seconds += d.total_seconds;
-    if (hosts.insert(d.host).second) out.host += (out.host.empty() ? "" : ",") + d.host;
+    if (!d.host.empty() && hosts.insert(d.host).second) out.host += (out.host.empty() ? "" : ",") + d.host;
     if (out.cpu_info.empty()) out.cpu_info = d.cpu_info;
     for (const BenchmarkRun& r : d.runs) out.runs.push_back(r);
   }
   // Planner settings: from a shard that ran the planner (the settings are the same in all).
   for (std::size_t p = 0; p < first.planners.size(); ++p) {
-    const BenchmarkPlanner* best = nullptr;
+    // (check_record: every shard has a record of every planner.)
+    const BenchmarkPlanner* best = &shards.front().planners[p];
     for (const BenchmarkData& d : shards) {
-      if (p < d.planners.size() && (!best || (best->setup_info.empty() && !d.planners[p].setup_info.empty()))) best = &d.planners[p];
+      if (best->setup_info.empty() && !d.planners[p].setup_info.empty()) best = &d.planners[p];
     }
     out.planners.push_back(*best);
   }
@@ -373,12 +411,26 @@ std::string ompl_log(const BenchmarkData& data) {
     for (const BenchmarkRun& r : data.runs) {
       if (r.planner == p.name) pe.runs.push_back(r.properties);
     }
-    // OMPL's writer takes the progress columns from the first run's first sample, so progress
-    // goes in only when that sample exists (a run ended before OMPL's collector sampled has none).
-    const auto first = std::find_if(data.runs.begin(), data.runs.end(), [&](const BenchmarkRun& r) { return r.planner == p.name; });
-    if (first != data.runs.end() && !first->progress.empty() && !first->progress.front().empty()) {
+    // Progress columns: OMPL's own list ("time REAL" and the planner's progress properties,
+    // sorted: the order in which each sample's map is written), else the samples' keys.
+    pe.progressPropertyNames = p.progress_names;
+    for (const BenchmarkRun& r : data.runs) {
+      if (!pe.progressPropertyNames.empty()) break;
+      if (r.planner == p.name && !r.progress.empty()) {
+        for (const auto& [key, value] : r.progress.front()) pe.progressPropertyNames.push_back(key);
+      }
+    }
+    if (!pe.progressPropertyNames.empty()) {
       for (const BenchmarkRun& r : data.runs) {
-        if (r.planner == p.name) pe.runsProgressData.push_back(r.progress);
+        if (r.planner != p.name) continue;
+        for (const auto& sample : r.progress) {
+          std::vector<std::string> keys;
+          for (const auto& [key, value] : sample) keys.push_back(key);
+          if (keys != pe.progressPropertyNames) {
+            throw InvalidArgument("run " + std::to_string(r.run) + " of " + p.name + " has progress samples with other properties than the planner's");
+          }
+        }
+        pe.runsProgressData.push_back(r.progress);
       }
     }
     exp.planners.push_back(std::move(pe));

@@ -25,7 +25,7 @@ struct BenchmarkRequest {
   std::vector<std::string> planners;    ///< names of planner_names(), each at most once
   unsigned runs = 20;                   ///< runs per planner, at least 1
   double time = 60.0;                   ///< seconds per run, in (0, 1e6]
-  double memory = 4096.0;               ///< MB a run may add to the process, > 0
+  double memory = 4096.0;               ///< MB a run may add to the process, in (0, 1e9]
   /// Run i (0-based) of every planner seeds OMPL's random generators with seed + i, so a run's
   /// sampling does not depend on which runs came before it (or which shard it ran in).
   /// seed + runs - 1 must fit in 32 bits; seed ≥ 1.
@@ -44,8 +44,8 @@ struct BenchmarkRequest {
 /// One run. `properties` are OMPL's run properties as its Benchmark records them ("time REAL",
 /// "status ENUM", "graph states INTEGER", "solution length REAL", …), plus cspace's: "seed
 /// INTEGER", "state checks INTEGER", "motion checks INTEGER", "motion states INTEGER",
-/// "collision checks INTEGER" (robot placements tested while planning: state checks plus the
-/// states motion checks examined), "certified motion checks INTEGER" (motions checked with the
+/// "collision checks INTEGER" (collision queries while planning: state checks plus the states
+/// discrete motion checks examined, or the distance queries certified ones made), "certified motion checks INTEGER" (motions checked with the
 /// certified check while planning), "certified BOOLEAN" (the final path passed the certified
 /// re-check) and, with BenchmarkRequest::shortest_length, "optimality ratio REAL".
 struct BenchmarkRun {
@@ -63,6 +63,9 @@ struct BenchmarkPlanner {
   std::string ompl_name;                      ///< as in the log, e.g. "geometric_RRT"
   std::map<std::string, std::string> common;  ///< the planner's and space information's parameters
   std::string setup_info;                     ///< SimpleSetup::print and the planner's properties
+  /// The planner's progress properties with "time REAL", sorted (empty: none); from the
+  /// samples' keys when empty and runs have samples.
+  std::vector<std::string> progress_names;
 };
 
 /// A benchmark's record: what OMPL's CompleteExperiment holds, run by run.
@@ -92,7 +95,8 @@ struct BenchmarkProgress {
 CSPACE_PLANNING_EXPORT bool in_shard(std::size_t planner_index, unsigned run, const BenchmarkRequest& request);
 
 /// Checks a request without running it: InvalidArgument for an unknown or repeated planner, 0
-/// runs, a time or memory that is not positive, seeds beyond 32 bits, a shard like 3/2 or 0/2.
+/// runs, a time or memory that is not positive (or beyond 1e6 s, 1e9 MB), seeds beyond 32 bits,
+/// a shard like 3/2 or 0/2, more than 10^6 shards.
 CSPACE_PLANNING_EXPORT void check_request(const BenchmarkRequest& request);
 
 /// Runs the benchmark: each run its own ompl::tools::Benchmark of one run, on a fresh state
@@ -104,8 +108,10 @@ CSPACE_PLANNING_EXPORT BenchmarkData run_benchmark(const Problem& problem, const
 /// Joins shards of one experiment into the record a single run of all shards would have made:
 /// the runs in (planner, run) order; start the earliest; total seconds the sum; hosts joined.
 /// InvalidArgument when the shards' experiments differ (name, problem, planners, runs, time,
-/// memory, seed, simplification, motion check, parameters, shard count), a shard is given twice, or one
-/// is missing.
+/// memory, seed, simplification, motion check, parameters, shard count), a shard is given twice,
+/// one is missing, or a record does not hold together (a request check_request refuses, planner
+/// records that are not the request's planners, a run of an unknown planner, beyond the run
+/// count, outside its shard, with a seed other than seed + run, or twice).
 CSPACE_PLANNING_EXPORT BenchmarkData merge_benchmarks(const std::vector<BenchmarkData>& shards);
 
 /// The benchmark log, written by ompl::tools::Benchmark::saveResultsToStream itself (so it is
