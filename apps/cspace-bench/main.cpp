@@ -430,7 +430,7 @@ void write_outputs(const pl::BenchmarkData& d, pl::RobotKind kind, const std::st
   files.emplace_back("time.svg", box_plot(title + ": time", "time per run (s)", series_of(d, "time REAL", false), true));
   files.emplace_back("length.svg", box_plot(title + ": solution length", "solution length (exact solutions)",
                                             series_of(d, "solution length REAL", true), false));
-  files.emplace_back("states.svg", box_plot(title + ": graph states", "states in the planner's graph", series_of(d, "graph states INTEGER", false), false));
+  files.emplace_back("states.svg", box_plot(title + ": graph states", "states in the planner's graph", series_of(d, "graph states INTEGER", false), true));
   std::vector<apps::bench::Solved> solved;
   for (const std::string& p : d.request.planners) {
     apps::bench::Solved s;

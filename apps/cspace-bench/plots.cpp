@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iomanip>
 #include <sstream>
 
 namespace cspace::apps::bench {
@@ -29,9 +30,19 @@ std::string num(double v) {
   return s.str();
 }
 
-// A tick label: 3 significant digits.
+// A tick label: plain digits from 0.001 to 10^7 (15000, not 1.5e+04), powers of ten beyond.
 std::string tick_text(double v) {
   std::ostringstream s;
+  const double a = std::fabs(v);
+  if (a == 0 || (a >= 1e-3 && a < 1e7)) {
+    s << std::fixed << std::setprecision(a >= 1 || a == 0 ? 3 : static_cast<int>(std::ceil(-std::log10(a)) + 2)) << v;
+    std::string t = s.str();
+    if (t.find('.') != std::string::npos) {
+      while (t.back() == '0') t.pop_back();
+      if (t.back() == '.') t.pop_back();
+    }
+    return t;
+  }
   s.precision(3);
   s << v;
   return s.str();

@@ -54,8 +54,15 @@ run "$bin/cspace-grid" plan "$tdata/movingai/arena.map" --start 1 11 --goal 20 2
 has grid.svg "<title>cspace-grid plan: $tdata/movingai/arena.map, 8-connected, octile costs, corner cutting off, astar with heuristic octile</title>" \
   ">blocked cell</text>" ">expanded cell (" ">path through cell centres, cost 24.384776310850235, 20 cells</text>"
 
+run "$bin/cspace-bench" point env1 --planners RRTConnect,RTP,PRM --runs 3 --time 1 -q -o bench
+has bench/time.svg "<title>env1-point (certified): time</title>" ">time per run (s) (log scale)</text>" ">n = 3 of 3</text>"
+has bench/solved.svg ">exact solution (OMPL)</text>" ">exact and certified</text>"
+cp bench/time.svg bench-time.svg && cp bench/states.svg bench-states.svg && cp bench/length.svg bench-length.svg &&
+  cp bench/solved.svg bench-solved.svg
+
 for f in *.svg; do xmllint --noout "$f" || complain "$f is not well-formed"; done
-"$python" "$(dirname "$0")/check-render.py" render convert.svg overlap4.svg visgraph.svg bug.svg compare.svg grid.svg ||
+"$python" "$(dirname "$0")/check-render.py" render convert.svg overlap4.svg visgraph.svg bug.svg compare.svg grid.svg \
+  bench-time.svg bench-states.svg bench-length.svg bench-solved.svg ||
   complain "a browser draws an SVG differently from rsvg-convert"
 [ "$fail" -eq 0 ] && echo "all SVG checks passed"
 exit "$fail"
