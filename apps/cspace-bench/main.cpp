@@ -454,7 +454,10 @@ void write_outputs(const pl::BenchmarkData& d, pl::RobotKind kind, const std::st
   // The directories this call makes are removed again when the files cannot be written.
   std::vector<fs::path> made;
   std::error_code ec;
-  for (fs::path p = fs::path(dir) / "paths"; !p.empty() && !fs::exists(p, ec); p = p.parent_path()) made.push_back(p);
+  // (symlink_status: a symbolic link, even a dangling one, is there and never removed.)
+  for (fs::path p = fs::path(dir) / "paths"; !p.empty() && !fs::exists(fs::symlink_status(p, ec)); p = p.parent_path()) {
+    made.push_back(p);
+  }
   try {
     fs::create_directories(fs::path(dir) / "paths");
     write_files_atomically(views);
@@ -468,24 +471,37 @@ void write_outputs(const pl::BenchmarkData& d, pl::RobotKind kind, const std::st
   for (const pl::BenchmarkRun& r : d.runs) {
     if (!r.path.empty()) current.insert(fs::path(path_file(r)).filename().string());
   }
-  const std::regex ours(R"([A-Za-z0-9]+-[0-9]{4,}\.txt)");
+  // Only files named as cspace-bench names them: a planner's name, a dash, a run number.
+  const std::regex ours(R"(([A-Za-z0-9]+)-[0-9]{4,}\.txt)");
+  const std::vector<std::string> planners = pl::planner_names();
   for (const auto& entry : fs::directory_iterator(fs::path(dir) / "paths", ec)) {
     const std::string name = entry.path().filename().string();
-    if (entry.is_regular_file(ec) && std::regex_match(name, ours) && !current.count(name)) fs::remove(entry.path(), ec);
+    std::smatch m;
+    if (!entry.is_regular_file(ec) || entry.is_symlink(ec) || !std::regex_match(name, m, ours) || current.count(name)) continue;
+    if (std::find(planners.begin(), planners.end(), m[1].str()) != planners.end()) fs::remove(entry.path(), ec);
   }
 }
 
 // Fails (before any run) when DIR cannot become an output directory: it, or its nearest
-// existing ancestor, is not a writable directory.
+// existing ancestor, is not a writable directory; DIR/paths exists and is not a writable
+// directory; a symbolic link on the way is dangling; an output file's name is taken by a directory.
 void check_output_dir(const std::string& dir) {
   if (dir.empty()) throw InvalidArgument("-o: an empty output directory name");
   std::error_code ec;
+  auto writable_dir = [&](const fs::path& p) {
+    if (fs::is_symlink(fs::symlink_status(p, ec)) && !fs::exists(fs::status(p, ec))) {
+      throw Error("cannot write " + dir + ": " + p.string() + " is a symbolic link to nothing");
+    }
+    if (!fs::is_directory(p, ec)) throw Error("cannot write " + dir + ": " + p.string() + " is not a directory");
+    if (::access(p.c_str(), W_OK | X_OK) != 0) throw Error("cannot write " + dir + ": " + p.string() + ": " + std::strerror(errno));
+  };
   fs::path p = fs::absolute(dir, ec);
-  while (!p.empty() && !fs::exists(p, ec)) p = p.parent_path();
-  if (!fs::is_directory(p, ec)) throw Error("cannot write " + dir + ": " + p.string() + " is not a directory");
-  if (::access(p.c_str(), W_OK | X_OK) != 0) throw Error("cannot write " + dir + ": " + p.string() + ": " + std::strerror(errno));
-  if (fs::exists(fs::path(dir) / "paths", ec) && !fs::is_directory(fs::path(dir) / "paths", ec)) {
-    throw Error("cannot write " + dir + ": " + (fs::path(dir) / "paths").string() + " is not a directory");
+  while (!p.empty() && !fs::exists(fs::symlink_status(p, ec))) p = p.parent_path();
+  writable_dir(p);
+  const fs::path paths = fs::path(dir) / "paths";
+  if (fs::exists(fs::symlink_status(paths, ec))) writable_dir(paths);
+  for (const char* f : {"benchmark.log", "runs.csv", "runs.json", "time.svg", "length.svg", "states.svg", "solved.svg", "index.html"}) {
+    if (fs::is_directory(fs::path(dir) / f, ec)) throw Error("cannot write " + (fs::path(dir) / f).string() + ": it is a directory");
   }
 }
 
@@ -573,6 +589,7 @@ Job scene_job(const std::string& scene_arg, const Options& o, bool point, const 
       if (sp.status == PathStatus::found) job.shortest_length = sp.length;
     }
   } else {
+    if (o.robot.point) throw apps::UsageError("box benchmarks a box: for a point robot, use `cspace-bench point`");
     Robot robot;
     if (!o.robot.file.empty() || !o.robot.rect.empty()) {
       robot = apps::choose_robot(job.scene, o.robot).robot;
@@ -654,6 +671,7 @@ int main(int argc, char** argv) {
   common(box);
   box->add_option("SCENE", o.scene, "scene file, or env1 / env2 (the write-up's worlds); default: both, in OUT/env1 and OUT/env2");
   apps::add_robot_options(*box, o.robot);
+  box->get_option("--robot")->description("robot file: any scene file with a 'robot' statement; default: the scene's own robot, else the write-up's 1 x 0.5 box");
   CLI::App* point = app.add_subcommand("point", "a point robot in the plane on a scene (records each run's optimality ratio)");
   common(point);
   point->add_option("SCENE", o.scene, "scene file, or env1 / env2 (the write-up's worlds); default: both, in OUT/env1 and OUT/env2");
@@ -670,6 +688,12 @@ int main(int argc, char** argv) {
     pl::quiet_ompl(true);
     if (merge->parsed()) {
       check_output_dir(o.out);
+      std::error_code ec;
+      for (const std::string& dir : o.merge_dirs) {
+        if (fs::weakly_canonical(dir, ec) == fs::weakly_canonical(o.out, ec)) {
+          throw apps::UsageError("-o " + o.out + " is one of the shards merged: write the merge elsewhere");
+        }
+      }
       std::vector<pl::BenchmarkData> shards;
       std::optional<pl::RobotKind> kind;
       for (const std::string& dir : o.merge_dirs) {

@@ -62,6 +62,7 @@ class Recorded : public ob::Planner {
   void setup() override {
     ob::Planner::setup();
     if (!inner_->isSetup()) inner_->setup();
+    setName(inner_->getName());  // some planners name themselves in setup (BITstar: kBITstar)
   }
   void getPlannerData(ob::PlannerData& data) const override { inner_->getPlannerData(data); }
   void printProperties(std::ostream& out) const override { inner_->printProperties(out); }
@@ -286,11 +287,10 @@ BenchmarkData run_benchmark(const Problem& problem, const BenchmarkRequest& requ
       b.ompl_name = "geometric_" + planner->getName();
       planner->params().getParams(b.common);
       setup.getSpaceInformation()->params().getParams(b.common);
-      if (!planner->getPlannerProgressProperties().empty()) {
-        b.progress_names.push_back("time REAL");
-        for (const auto& [key, f] : planner->getPlannerProgressProperties()) b.progress_names.push_back(key);
-        std::sort(b.progress_names.begin(), b.progress_names.end());
-      }
+      // As OMPL's Benchmark names them: "time REAL" for every planner, and its own.
+      b.progress_names.push_back("time REAL");
+      for (const auto& [key, f] : planner->getPlannerProgressProperties()) b.progress_names.push_back(key);
+      std::sort(b.progress_names.begin(), b.progress_names.end());
       data.planners.push_back(b);
     }
   }
@@ -420,7 +420,10 @@ std::string ompl_log(const BenchmarkData& data) {
         for (const auto& [key, value] : r.progress.front()) pe.progressPropertyNames.push_back(key);
       }
     }
-    if (!pe.progressPropertyNames.empty()) {
+    // OMPL keeps progress data only for planners with progress properties beyond the time.
+    const bool has_progress = std::any_of(pe.progressPropertyNames.begin(), pe.progressPropertyNames.end(),
+                                          [](const std::string& n) { return n != "time REAL"; });
+    if (has_progress) {
       for (const BenchmarkRun& r : data.runs) {
         if (r.planner != p.name) continue;
         for (const auto& sample : r.progress) {
