@@ -242,6 +242,26 @@ def shards(binary, work):
         r = subprocess.run([binary, "merge", *dirs, "-o", target], capture_output=True, text=True, timeout=300)
         if r.returncode != 1 or message not in r.stderr or os.path.exists(target):
             fail(f"merge {dirs}: exit {r.returncode}, stderr {r.stderr!r}, output {'left' if os.path.exists(target) else 'absent'}")
+    # Merging into a shard's own directory would overwrite its record: refused.
+    r = subprocess.run([binary, "merge", *parts, "-o", parts[0]], capture_output=True, text=True, timeout=300)
+    if r.returncode != 2 or "is one of the shards merged" not in r.stderr:
+        fail(f"merge into a shard: exit {r.returncode}, {r.stderr!r}")
+    # A dangling symbolic link as DIR: refused before any run, and left in place.
+    link = os.path.join(work, "dangling")
+    os.symlink(os.path.join(work, "nowhere"), link)
+    r = subprocess.run([binary, "point", "env1", "--planners", "RRT", "--runs", "1", "--time", "1", "-o", link],
+                       capture_output=True, text=True, timeout=300)
+    if r.returncode != 1 or "symbolic link to nothing" not in r.stderr or "run 1 of 1" in r.stderr or not os.path.islink(link):
+        fail(f"dangling link: exit {r.returncode}, {r.stderr!r}, link {'kept' if os.path.islink(link) else 'removed'}")
+    # Rewriting a directory removes only the path files cspace-bench wrote.
+    reuse = os.path.join(work, "reuse")
+    os.makedirs(os.path.join(reuse, "paths"))
+    for name in ("notes-2024.txt", "RTP-0099.txt"):
+        open(os.path.join(reuse, "paths", name), "w").close()
+    bench(binary, "point", "env1", "--planners", "RRT", "--runs", "1", "--time", "1", "-q", "-o", reuse)
+    left = sorted(os.listdir(os.path.join(reuse, "paths")))
+    if left != ["RRT-0000.txt", "notes-2024.txt"]:
+        fail(f"paths/ after a rewrite: {left}")
     print(f"ok: 3 shards ({sizes} runs) merged = the single run of {len(a)} runs (log, CSV, paths); bad merges refused")
 
 
