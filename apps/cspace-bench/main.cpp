@@ -369,8 +369,12 @@ std::string quartiles(const apps::bench::Series& s) {
   if (m.n == 0) return "<td>–</td>";
   auto f = [](double v) {
     std::ostringstream o;
-    o.precision(4);
-    o << v;
+    if (std::fabs(v) >= 1000) {
+      o << std::llround(v);  // counts and long times: 15002, not 1.5e+04
+    } else {
+      o.precision(4);
+      o << v;
+    }
     return o.str();
   };
   return "<td>" + f(m.median) + " <small>[" + f(m.q1) + ", " + f(m.q3) + "]</small></td>";
@@ -382,7 +386,7 @@ std::string index_html(const pl::BenchmarkData& d, const std::string& title, con
   std::ostringstream h;
   h << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>" << escape(title) << "</title>\n"
     << "<style>body{font-family:sans-serif;margin:1.5em;max-width:1200px}table{border-collapse:collapse}"
-       "td,th{border:1px solid #ccc;padding:3px 8px;text-align:right}th{background:#eef}td:first-child{text-align:left}"
+       "td,th{border:1px solid #ccc;padding:3px 8px;text-align:right;white-space:nowrap}th{background:#eef}td:first-child{text-align:left}"
        "img{display:block;margin:1em 0;max-width:100%}small{color:#666}</style>\n</head>\n<body>\n<h1>"
     << escape(title) << "</h1>\n<p>" << escape(q.problem) << "<br>" << q.runs << " runs per planner, " << shortest(q.time)
     << " s and " << shortest(q.memory) << " MB per run, seeds " << q.seed << " to " << (static_cast<std::uint64_t>(q.seed) + q.runs - 1)
