@@ -197,6 +197,8 @@ struct Job {
   std::string dir;
 };
 
+const char* motion_name(MotionCheck m) { return m == MotionCheck::certified ? "certified" : "discrete"; }
+
 std::uint64_t fnv(const std::string& text) {
   std::uint64_t h = 1469598103934665603ULL;
   for (unsigned char c : text) h = (h ^ c) * 1099511628211ULL;
@@ -290,7 +292,7 @@ nlohmann::json to_json(const pl::BenchmarkData& d, pl::RobotKind kind) {
             {"memory", q.memory},
             {"seed", q.seed},
             {"simplify", q.simplify},
-            {"motion", q.motion == MotionCheck::certified ? "certified" : "discrete"},
+            {"motion", motion_name(q.motion)},
             {"resolution", q.resolution},
             {"shard", q.shard},
             {"shards", q.shards},
@@ -331,7 +333,7 @@ pl::BenchmarkData from_json(const nlohmann::json& j, pl::RobotKind& kind) {
   for (const nlohmann::json& p : j.at("planners")) {
     d.planners.push_back({p.at("name").get<std::string>(), p.at("ompl_name").get<std::string>(),
                           p.at("common").get<std::map<std::string, std::string>>(), p.at("setup_info").get<std::string>(),
-                          p.value("progress_names", std::vector<std::string>{})});
+                          p.at("progress_names").get<std::vector<std::string>>()});
   }
   for (const nlohmann::json& r : j.at("runs")) {
     pl::BenchmarkRun run;
@@ -347,6 +349,23 @@ pl::BenchmarkData from_json(const nlohmann::json& j, pl::RobotKind& kind) {
 }
 
 // --- pictures and the page -----------------------------------------------------------------
+
+// Per planner (request order): its runs, those with an exact solution, and those also certified.
+std::vector<apps::bench::Solved> solved_of(const pl::BenchmarkData& d) {
+  std::vector<apps::bench::Solved> out;
+  for (const std::string& p : d.request.planners) {
+    apps::bench::Solved s;
+    s.planner = p;
+    for (const pl::BenchmarkRun& r : d.runs) {
+      if (r.planner != p) continue;
+      ++s.runs;
+      s.exact += exact(r);
+      s.certified += exact(r) && property(r, "certified BOOLEAN") == "1";
+    }
+    out.push_back(s);
+  }
+  return out;
+}
 
 std::vector<apps::bench::Series> series_of(const pl::BenchmarkData& d, const std::string& key, bool exact_only) {
   std::vector<apps::bench::Series> out;
@@ -390,7 +409,7 @@ std::string index_html(const pl::BenchmarkData& d, const std::string& title, con
        "img{display:block;margin:1em 0;max-width:100%}small{color:#666}</style>\n</head>\n<body>\n<h1>"
     << escape(title) << "</h1>\n<p>" << escape(q.problem) << "<br>" << q.runs << " runs per planner, " << shortest(q.time)
     << " s and " << shortest(q.memory) << " MB per run, seeds " << q.seed << " to " << (static_cast<std::uint64_t>(q.seed) + q.runs - 1)
-    << ", " << (q.motion == MotionCheck::certified ? "certified" : "discrete") << " motion checks"
+    << ", " << motion_name(q.motion) << " motion checks"
     << (q.simplify ? ", paths simplified" : "") << "; host " << escape(d.host) << ", " << shortest(std::round(d.total_seconds * 10) / 10)
     << " s in all.</p>\n<p>Files: <a href=\"benchmark.log\">benchmark.log</a> (OMPL's format; <code>ompl_benchmark_statistics "
        "benchmark.log -d benchmark.db</code> makes Planner Arena's database), <a href=\"runs.csv\">runs.csv</a>, "
@@ -399,16 +418,12 @@ std::string index_html(const pl::BenchmarkData& d, const std::string& title, con
        "<th>time (s)</th><th>solution length</th><th>graph states</th><th>collision checks</th></tr>\n";
   const auto times = series_of(d, "time REAL", false), lengths = series_of(d, "solution length REAL", true),
              states = series_of(d, "graph states INTEGER", false), checks = series_of(d, "collision checks INTEGER", false);
+  const std::vector<apps::bench::Solved> solved = solved_of(d);
   for (std::size_t i = 0; i < q.planners.size(); ++i) {
-    std::size_t n = 0, ex = 0, cert = 0;
-    for (const pl::BenchmarkRun& r : d.runs) {
-      if (r.planner != q.planners[i]) continue;
-      ++n;
-      ex += exact(r);
-      cert += exact(r) && property(r, "certified BOOLEAN") == "1";
-    }
+    const std::size_t n = solved[i].runs;
     auto pct = [n](std::size_t k) { return n ? shortest(std::round(1000.0 * k / n) / 10) + " %" : std::string("–"); };
-    h << "<tr><td>" << escape(q.planners[i]) << "</td><td>" << n << "</td><td>" << pct(ex) << "</td><td>" << pct(cert) << "</td>"
+    h << "<tr><td>" << escape(q.planners[i]) << "</td><td>" << n << "</td><td>" << pct(solved[i].exact) << "</td><td>"
+      << pct(solved[i].certified) << "</td>"
       << quartiles(times[i]) << quartiles(lengths[i]) << quartiles(states[i]) << quartiles(checks[i]) << "</tr>\n";
   }
   h << "</table>\n<p><small>Solution length over runs with an exact solution; the others over all runs. \"certified\": exact, and "
@@ -435,19 +450,7 @@ void write_outputs(const pl::BenchmarkData& d, pl::RobotKind kind, const std::st
   files.emplace_back("length.svg", box_plot(title + ": solution length", "solution length (exact solutions)",
                                             series_of(d, "solution length REAL", true), false));
   files.emplace_back("states.svg", box_plot(title + ": graph states", "states in the planner's graph", series_of(d, "graph states INTEGER", false), true));
-  std::vector<apps::bench::Solved> solved;
-  for (const std::string& p : d.request.planners) {
-    apps::bench::Solved s;
-    s.planner = p;
-    for (const pl::BenchmarkRun& r : d.runs) {
-      if (r.planner != p) continue;
-      ++s.runs;
-      s.exact += exact(r);
-      s.certified += exact(r) && property(r, "certified BOOLEAN") == "1";
-    }
-    solved.push_back(s);
-  }
-  files.emplace_back("solved.svg", apps::bench::solved_chart(title + ": runs solved", solved));
+  files.emplace_back("solved.svg", apps::bench::solved_chart(title + ": runs solved", solved_of(d)));
   files.emplace_back("index.html", index_html(d, title, {{"time.svg", "time per run"}, {"length.svg", "solution length"},
                                                          {"states.svg", "graph states"}, {"solved.svg", "runs solved"}}));
   std::vector<std::pair<std::string, std::string_view>> views;
@@ -510,7 +513,7 @@ void check_output_dir(const std::string& dir) {
 }
 
 std::string title_of(const pl::BenchmarkData& d) {
-  return d.request.name + " (" + (d.request.motion == MotionCheck::certified ? "certified" : "discrete") + ")";
+  return d.request.name + " (" + motion_name(d.request.motion) + ")";
 }
 
 void run_job(const Job& job, pl::BenchmarkRequest request, const Options& o) {
@@ -547,22 +550,22 @@ std::string state_text(const pl::State& s, pl::RobotKind kind) {
 Job scene_job(const std::string& scene_arg, const Options& o, bool point, const std::string& dir) {
   Job job;
   job.kind = point ? pl::RobotKind::point : pl::RobotKind::rigid;
-  std::string text_name;
+  std::string text_name, scene_text;
   if (scene_arg == "env1" || scene_arg == "env2") {
-    job.scene = parse_scene(scene_arg == "env1" ? kEnv1 : kEnv2, scene_arg + " (the write-up's)");
+    scene_text = scene_arg == "env1" ? kEnv1 : kEnv2;
+    job.scene = parse_scene(scene_text, scene_arg + " (the write-up's)");
     text_name = scene_arg;
   } else {
-    job.scene = read_scene_file(scene_arg);
+    // Read once: the text is parsed and hashed (the hash tells experiments apart in a merge).
+    scene_text = read_text_file(scene_arg);
+    const std::optional<SceneFormat> format = format_from_path(scene_arg);
+    job.scene = format ? parse(scene_text, *format, scene_arg) : read_scene_file(scene_arg);  // (the latter: its error)
     // The experiment's name goes on one line of OMPL's log, and Planner Arena splits on spaces.
     text_name = fs::path(scene_arg).stem().string();
     for (char& c : text_name) {
       if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.')) c = '_';
     }
   }
-  std::ifstream in(scene_arg);
-  std::stringstream content;
-  content << in.rdbuf();
-  const std::string scene_text = scene_arg == "env1" ? kEnv1 : scene_arg == "env2" ? kEnv2 : content.str();
   auto placement = [&](const std::vector<std::string>& values, const std::optional<Placement>& from_scene, const char* what) {
     if (values.empty()) {
       if (!from_scene) throw apps::UsageError(scene_arg + " has no " + what + ": give --" + what + " X Y [THETA]");

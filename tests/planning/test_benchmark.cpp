@@ -7,6 +7,8 @@
 #include <cspace/planning/benchmark.hpp>
 #include <cspace/planning/ompl.hpp>
 
+#include "horn.hpp"
+
 #include <gtest/gtest.h>
 
 #include <ompl/base/DiscreteMotionValidator.h>
@@ -183,7 +185,7 @@ TEST(Benchmark, TheLogIsOmplsFormat) {
   std::vector<std::string> lines;
   for (std::string line; std::getline(in, line);) lines.push_back(line);
   ASSERT_GT(lines.size(), 10u);
-  EXPECT_EQ(lines[0], "OMPL version " + std::string(lines[0].substr(13)));
+  EXPECT_EQ(lines[0].rfind("OMPL version", 0), 0u);  // Debian's build prints an empty version after it
   EXPECT_EQ(lines[1], "Experiment test");
   EXPECT_NE(log.find("\n11 is the random seed\n"), std::string::npos);
   EXPECT_NE(log.find("\n5 seconds per run\n"), std::string::npos);
@@ -284,15 +286,9 @@ TEST(Benchmark, ChainMetricIsTheDemosOnLinkEnds) {
 // The discrete motion check against OMPL's own DiscreteMotionValidator over the same validity
 // checker: the same verdict on every motion, random ones across the 10-link horn.
 TEST(Benchmark, DiscreteMotionsAreOmplsDiscreteMotions) {
-  const Scene s = scene("chain-horn-10.scene");
-  std::vector<ChainLink> links;
-  State start, goal;
-  for (std::size_t k = 0; k < s.chain->lengths.size(); ++k) {
-    links.push_back({s.chain->lengths[k].to_double(), 0.0});
-    start.push_back(s.chain->start_degrees[k].to_double() * M_PI / 180);
-    goal.push_back(s.chain->goal_degrees[k].to_double() * M_PI / 180);
-  }
-  const Problem problem = Problem::chain(s, CollisionRobot::chain(links), Pose2{{0, 0}, 0}, start, goal);
+  const Problem problem = testing::horn_problem(scene("chain-horn-10.scene"));
+  const State& start = problem.start();
+  const std::size_t links = problem.dimension();
   const auto space = state_space(problem);
   auto si = std::make_shared<ompl::base::SpaceInformation>(space);
   use_cspace_checks(si, problem, MotionCheck::discrete);
@@ -304,7 +300,7 @@ TEST(Benchmark, DiscreteMotionsAreOmplsDiscreteMotions) {
   ompl::base::ScopedState<> a(space), b(space);
   int agree = 0, invalid = 0;
   for (int trial = 0; trial < 300; ++trial) {
-    for (std::size_t i = 0; i < links.size(); ++i) {
+    for (std::size_t i = 0; i < links; ++i) {
       a[i] = std::remainder(start[i] + jitter(rng), 2 * M_PI);
       b[i] = std::remainder(start[i] + jitter(rng) * 2, 2 * M_PI);
     }

@@ -6,6 +6,8 @@
 #include <cspace/planning/ompl.hpp>
 #include <cspace/planning/plan.hpp>
 
+#include "horn.hpp"
+
 #include <gtest/gtest.h>
 
 #include <ompl/base/PlannerData.h>
@@ -232,15 +234,9 @@ TEST(Planning, ErrorsNameWhatIsWrong) {
 // the check the tree was grown with), every vertex but the root has one parent, and on a short
 // limit the approximate path ends at the tree's state nearest the goal.
 void check_rtp(MotionCheck mode, double seconds) {
-  const Scene s = scene("chain-horn-10.scene");
-  std::vector<ChainLink> links;
-  State start, goal;
-  for (std::size_t k = 0; k < s.chain->lengths.size(); ++k) {
-    links.push_back({s.chain->lengths[k].to_double(), 0.0});
-    start.push_back(s.chain->start_degrees[k].to_double() * M_PI / 180);
-    goal.push_back(s.chain->goal_degrees[k].to_double() * M_PI / 180);
-  }
-  const Problem problem = Problem::chain(s, CollisionRobot::chain(links), Pose2{{0, 0}, 0}, start, goal);
+  const Problem problem = testing::horn_problem(scene("chain-horn-10.scene"));
+  const State& start = problem.start();
+  const State& goal = problem.goal();
   const auto space = state_space(problem);
   const auto si = std::make_shared<ompl::base::SpaceInformation>(space);
   use_cspace_checks(si, problem, mode);

@@ -411,15 +411,7 @@ std::string ompl_log(const BenchmarkData& data) {
     for (const BenchmarkRun& r : data.runs) {
       if (r.planner == p.name) pe.runs.push_back(r.properties);
     }
-    // Progress columns: OMPL's own list ("time REAL" and the planner's progress properties,
-    // sorted: the order in which each sample's map is written), else the samples' keys.
-    pe.progressPropertyNames = p.progress_names;
-    for (const BenchmarkRun& r : data.runs) {
-      if (!pe.progressPropertyNames.empty()) break;
-      if (r.planner == p.name && !r.progress.empty()) {
-        for (const auto& [key, value] : r.progress.front()) pe.progressPropertyNames.push_back(key);
-      }
-    }
+    pe.progressPropertyNames = p.progress_names;  // OMPL's list: "time REAL" and the planner's, sorted
     // OMPL keeps progress data only for planners with progress properties beyond the time.
     const bool has_progress = std::any_of(pe.progressPropertyNames.begin(), pe.progressPropertyNames.end(),
                                           [](const std::string& n) { return n != "time REAL"; });

@@ -189,9 +189,7 @@ ob::StateSpacePtr state_space(const Problem& problem) {
       return space;
     }
     case RobotKind::chain: {
-      std::vector<double> lengths;
-      for (const ChainLink& l : problem.robot().links()) lengths.push_back(l.length);
-      auto space = std::make_shared<ChainStateSpace>(lengths);
+      auto space = std::make_shared<ChainStateSpace>(problem.impl().lengths);
       space->registerDefaultProjection(std::make_shared<TipProjection>(space.get(), problem));
       return space;
     }

@@ -116,6 +116,7 @@ Problem Problem::chain(const Scene& scene, const CollisionRobot& robot, const Po
   auto impl = start_impl(scene, RobotKind::chain);
   impl->robot = robot;
   impl->base = base;
+  for (const ChainLink& l : robot.links()) impl->lengths.push_back(l.length);
   impl->start = start;
   impl->goal = goal;
   Problem p(impl);
@@ -166,11 +167,7 @@ double Problem::distance(const State& a, const State& b) const {
   switch (impl_->kind) {
     case RobotKind::point: return std::hypot(b[0] - a[0], b[1] - a[1]);
     case RobotKind::rigid: return std::hypot(b[0] - a[0], b[1] - a[1]) + 0.5 * std::fabs(wrapped(a[2], b[2]));
-    case RobotKind::chain: {
-      std::vector<double> lengths;
-      for (const ChainLink& l : impl_->robot->links()) lengths.push_back(l.length);
-      return chain_distance(lengths, a.data(), b.data());
-    }
+    case RobotKind::chain: return chain_distance(impl_->lengths, a.data(), b.data());
   }
   return 0;
 }

@@ -24,6 +24,7 @@ struct Problem::Impl {
   std::optional<CollisionRobot> robot;
   State start, goal;
   Pose2 base;
+  std::vector<double> lengths;  // a chain's link lengths, for its metric
   Box2 bounds;
   std::shared_ptr<const Scene> scene;  // for the optimality ratio (visibility graphs)
 

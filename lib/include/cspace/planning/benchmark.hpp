@@ -63,8 +63,7 @@ struct BenchmarkPlanner {
   std::string ompl_name;                      ///< as in the log, e.g. "geometric_RRT"
   std::map<std::string, std::string> common;  ///< the planner's and space information's parameters
   std::string setup_info;                     ///< SimpleSetup::print and the planner's properties
-  /// The planner's progress properties with "time REAL", sorted (empty: none); from the
-  /// samples' keys when empty and runs have samples.
+  /// The planner's progress properties with "time REAL", sorted, as OMPL's Benchmark lists them.
   std::vector<std::string> progress_names;
 };
 
