@@ -31,6 +31,7 @@ add_library(cspace_objects OBJECT
   src/grid/rasterize.cpp
   src/grid/scenario.cpp
   src/grid/search.cpp
+  src/grid/polygon_map.cpp
   src/io/file.cpp
   src/io/lexer.cpp
   src/io/reader_common.cpp
@@ -39,8 +40,12 @@ add_library(cspace_objects OBJECT
   src/io/wkt.cpp
   src/io/poly.cpp
   src/io/formats.cpp
+  src/io/queries.cpp
   src/visibility/geometry.cpp
   src/visibility/visibility_graph.cpp
+  src/visibility/query_region.cpp
+  src/mesh/navigation_mesh.cpp
+  src/mesh/polyanya.cpp
   src/svg/svg.cpp
   src/svg/draw_scene.cpp
 )

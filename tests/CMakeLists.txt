@@ -26,6 +26,7 @@ add_executable(cspace_tests
   io/test_file.cpp
   io/test_round_trip.cpp
   svg/test_svg.cpp
+  mesh/test_navigation_mesh.cpp
   visibility/test_visibility_graph.cpp
 )
 target_link_libraries(cspace_tests PRIVATE cspace::cspace GTest::gtest_main PkgConfig::CSPACE_TEST_MPFR)

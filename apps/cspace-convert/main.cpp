@@ -35,7 +35,9 @@ void note_dropped(const cspace::Scene& scene, cspace::SceneFormat format) {
 
 int main(int argc, char** argv) {
   CLI::App app{
-      "Convert a scene between the .scene, .wkt and .poly formats, and draw it as SVG.\n"
+      "Convert a scene between the .scene, .wkt and .poly formats, and draw it as SVG. A MovingAI\n"
+      "grid map (.map) becomes an exact polygon map: bounds [0, width] x [0, height], blocked cells\n"
+      "as merged rectangles, row 0 at the top (cell (x, y) is [x, x+1] x [height-y-1, height-y]).\n"
       "The converted text goes to -o FILE, or to standard output when no -o and no --svg is given\n"
       "(or when --to is given without -o). Nothing is written when the input has an error.\n"
       "WKT holds obstacles only: bounds, start, goal, robot and names are dropped (said on stderr).",
@@ -43,16 +45,18 @@ int main(int argc, char** argv) {
   cspace::apps::show_defaults(app);
   std::string input, from, to, output, svg;
   const CLI::Validator formats = cspace::apps::one_of({"scene", "wkt", "poly"});
-  app.add_option("IN", input, "input file (.scene, .wkt or .poly)")->required()->check(cspace::apps::file_name());
-  app.add_option("--from", from, "input format (default: from the extension)")->check(formats);
+  app.add_option("IN", input, "input file (.scene, .wkt, .poly, or a MovingAI .map)")->required()->check(cspace::apps::file_name());
+  app.add_option("--from", from, "input format (default: from the extension)")
+      ->check(cspace::apps::one_of({"scene", "wkt", "poly", "map"}));
   app.add_option("--to", to, "output format (default: from -o's extension, else scene)")
       ->check(formats);
   app.add_option("-o,--output", output, "write the converted scene to this file")->check(cspace::apps::file_name());
   app.add_option("--svg", svg, "draw the scene to this SVG file")->check(cspace::apps::file_name());
 
   return cspace::apps::run(app, argc, argv, [&] {
-    auto in_format = from.empty() ? std::nullopt : cspace::format_from_name(from);
-    const cspace::Scene scene = cspace::read_scene_file(input, in_format);
+    const bool grid = from == "map" || (from.empty() && input.size() > 4 && input.compare(input.size() - 4, 4, ".map") == 0);
+    auto in_format = from.empty() || grid ? std::nullopt : cspace::format_from_name(from);
+    const cspace::Scene scene = grid ? cspace::polygon_map(cspace::GridMap::parse_movingai(cspace::read_text_file(input), input)) : cspace::read_scene_file(input, in_format);
 
     std::optional<cspace::SceneFormat> out_format = cspace::format_from_name(to);
     if (!out_format && !output.empty()) {

@@ -4,6 +4,7 @@
 #include <cspace/visibility_graph.hpp>
 
 #include "cspace/random_polygons.hpp"
+#include "visibility/random_scenes.hpp"
 #include "trials.hpp"
 
 #include <gtest/gtest.h>
@@ -146,55 +147,7 @@ TEST(VisibilityGraph, CSpaceModePlansForTheRobotsReferencePoint) {
   EXPECT_NE(overlapping.reason.find("inside the C-obstacle of 'left'"), std::string::npos) << overlapping.reason;
 }
 
-// Random scenes with degeneracies: polygons on a coarse grid (collinear vertex runs), grids of
-// squares, squares sharing vertices and edges, touching obstacles.
-Scene random_scene(std::mt19937_64& rng, int kind) {
-  Scene s;
-  s.bounds = ExactBox2{pt("0", "0"), pt("12", "12")};
-  std::uniform_int_distribution<int> cell(1, 9);
-  auto add = [&](Polygon p) { s.obstacles.push_back({"O" + std::to_string(s.obstacles.size()), {std::move(p), {}}}); };
-  auto square = [&](int x, int y, int w, int h) {
-    add(make_rectangle(Decimal(x), Decimal(y), Decimal(w), Decimal(h)));
-  };
-  switch (kind % 4) {
-    case 0: {  // star polygons snapped to a half-unit grid
-      const int count = 1 + kind % 3;
-      for (int i = 0; i < count; ++i) {
-        std::uniform_real_distribution<double> c(3.0, 9.0);
-        Polygon p = test::random_star(rng, c(rng), c(rng), 4 + kind % 5, 0.8, 2.5);
-        bool ok = true;
-        for (auto& v : p.vertices) {
-          v.x = test::decimal(std::round(v.x.to_double() * 2) / 2, 1);
-          v.y = test::decimal(std::round(v.y.to_double() * 2) / 2, 1);
-        }
-        ok = !find_defect(p);
-        if (ok) add(p);
-      }
-      break;
-    }
-    case 1:  // a grid of unit squares with unit gaps: long collinear runs
-      for (int x = 1; x < 11; x += 2) {
-        for (int y = 1; y < 11; y += 2) {
-          if ((x + y + kind) % 3 != 0) square(x, y, 1, 1);
-        }
-      }
-      break;
-    case 2:  // squares sharing corners and edges, merged by the union
-      for (int i = 0; i < 6; ++i) {
-        const int x = cell(rng), y = cell(rng);
-        square(x, y, 1, 1);
-        if (i % 2 == 0) square(x + 1, y + 1, 1, 1);  // shares a corner
-        else square(x + 1, y, 1, 2);                 // shares an edge
-      }
-      break;
-    default: {  // overlapping and touching rectangles of random sizes
-      std::uniform_int_distribution<int> size(1, 3);
-      for (int i = 0; i < 5; ++i) square(cell(rng), cell(rng), size(rng), size(rng));
-      break;
-    }
-  }
-  return s;
-}
+using test::random_scene;
 
 TEST(VisibilityGraph, SweepAndNaiveGiveIdenticalEdgesOnRandomDegenerateScenes) {
   std::mt19937_64 rng(42);

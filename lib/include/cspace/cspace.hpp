@@ -16,4 +16,6 @@
 #include <cspace/status.hpp>
 #include <cspace/svg.hpp>
 #include <cspace/version.hpp>
+#include <cspace/navigation_mesh.hpp>
+#include <cspace/shortest_path.hpp>
 #include <cspace/visibility_graph.hpp>

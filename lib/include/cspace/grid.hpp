@@ -169,4 +169,15 @@ CSPACE_EXPORT std::vector<Scenario> parse_scenarios(std::string_view text, const
 CSPACE_EXPORT void check_scenarios(const std::vector<Scenario>& scenarios, const GridMap& map,
                                    const std::string& scen_path, const std::string& map_path);
 
+/// The grid as an exact polygon map: bounds [0, width] x [0, height] and the blocked cells as
+/// axis-aligned rectangle obstacles (each maximal run of blocked cells in a row, merged with
+/// identical runs of the rows below it), named O1, O2, ... Row 0 is at the top, as in
+/// rasterize(): cell (x, y) is the square [x, x + 1] x [height - y - 1, height - y], so the free
+/// cell (x, y) has its centre at (x + 0.5, height - y - 0.5) (cell_centre()). The bounds are walls,
+/// as the grid's edge is. Touching rectangles are merged by the engines' exact union.
+CSPACE_EXPORT Scene polygon_map(const GridMap& map);
+
+/// The centre of a cell in polygon_map()'s coordinates: (x + 0.5, height - y - 0.5), exact.
+CSPACE_EXPORT ExactPoint2 cell_centre(const GridMap& map, const Cell& cell);
+
 }  // namespace cspace

@@ -71,6 +71,20 @@ CSPACE_EXPORT std::string format_poly(const Scene& scene);
 /// Writes the scene in the given format.
 CSPACE_EXPORT std::string format(const Scene& scene, SceneFormat format);
 
+/// One start-goal query of a query file.
+struct PointQuery {
+  ExactPoint2 start;      ///< start point (exact, as written)
+  ExactPoint2 goal;       ///< goal point
+  SourceLocation source;  ///< where the line is (its first number)
+};
+
+/// Parses a query file: one query a line, `sx sy gx gy` (decimal numbers, read exactly);
+/// blank lines and `#` comments are skipped. ParseError (`file:line:col: error: ...`) for a
+/// line without exactly four numbers or with a number that is not one; an empty list is fine.
+CSPACE_EXPORT std::vector<PointQuery> parse_point_queries(std::string_view text, const std::string& path = "<string>");
+/// Reads and parses a query file.
+CSPACE_EXPORT std::vector<PointQuery> read_point_queries(const std::string& path);
+
 /// Reads a whole file. ParseError at 1:1 when it cannot be opened or read.
 CSPACE_EXPORT std::string read_text_file(const std::string& path);
 /// Writes `content` to `path` through a temporary file in the same folder renamed into place,

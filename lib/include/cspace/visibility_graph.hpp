@@ -6,6 +6,7 @@
 #include <cspace/polygon.hpp>
 #include <cspace/region.hpp>
 #include <cspace/scene.hpp>
+#include <cspace/shortest_path.hpp>
 #include <cspace/status.hpp>
 
 #include <cstddef>
@@ -34,27 +35,14 @@ struct VisibilityOptions {
   /// Threads that sweep sources while building: 0 = one per core, 1 = none (the caller's
   /// thread does all the work). Graphs of fewer than 256 vertices always use one.
   unsigned threads = 0;
+  /// Where two obstacles meet at a point: open (paths pass through it) or closed.
+  Pinches pinches = Pinches::open;
 };
 
 /// Shortest-path search on the graph (Boost.Graph).
 enum class SearchAlgorithm {
   dijkstra,  ///< boost::dijkstra_shortest_paths, stopped when the goal is settled
   astar,     ///< boost::astar_search with the Euclidean distance to the goal
-};
-
-/// A shortest path and what it cost to find.
-struct ShortestPath {
-  /// found; no_path; start_blocked / goal_blocked (in an obstacle's interior, or its
-  /// C-obstacle's); start_outside / goal_outside (beyond the bounds or enclosures).
-  PathStatus status = PathStatus::no_path;
-  std::string reason;                       ///< why not found, e.g. "start (3.5, 4) is inside obstacle 'A'"
-  std::optional<std::size_t> obstacle;      ///< for a blocked start or goal: the obstacle's index in the scene
-  double length = 0.0;                      ///< Euclidean length (0 when not found)
-  std::vector<Point2> points;               ///< start, the graph vertices passed, goal
-  std::size_t settled = 0;                  ///< vertices the search settled (examined)
-  std::size_t query_edges = 0;              ///< edges added from start and goal
-  double connect_seconds = 0.0;             ///< joining start and goal to the graph
-  double search_seconds = 0.0;              ///< the graph search itself
 };
 
 /// The visibility graph of a scene's free region: its vertices are the vertices of the

@@ -3,6 +3,7 @@
 #include "boundary/node.hpp"
 #include "detail/rational.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace cspace::detail {
@@ -105,10 +106,15 @@ bool usable_double(double v, const mpq_class& exact) {
 }  // namespace
 
 ExactNode make_node(const CPoint& p) {
-  ExactNode n;
+  ExactNode n = make_node(CGAL::exact(p.x()), CGAL::exact(p.y()));
   n.exact = p;
-  n.qx = CGAL::exact(p.x());
-  n.qy = CGAL::exact(p.y());
+  return n;
+}
+
+ExactNode make_node(const mpq_class& x, const mpq_class& y) {
+  ExactNode n;
+  n.qx = x;
+  n.qy = y;
   n.x = nearest_double(n.qx);
   n.y = nearest_double(n.qy);
   n.doubles_exact = usable_double(n.x, n.qx) && usable_double(n.y, n.qy);
@@ -130,6 +136,19 @@ int exact_compare_xy(const ExactNode& a, const ExactNode& b) {
   if (cx != 0) return cx < 0 ? -1 : 1;
   const int cy = cmp(a.qy, b.qy);
   return cy < 0 ? -1 : (cy > 0 ? 1 : 0);
+}
+
+double exact_distance(const ExactNode& a, const ExactNode& b) {
+  // The doubles suffice when their errors are below 2^-45 of the difference (the usual case);
+  // else the exact difference rounded to the nearest double is within half a unit in the last
+  // place.
+  const double dx = a.x - b.x, dy = a.y - b.y;
+  if (a.err + b.err <= 0x1p-45 * std::max(std::fabs(dx), std::fabs(dy))) return std::hypot(dx, dy);
+  thread_local mpq_class d;
+  d = a.qx - b.qx;
+  const double exact_dx = nearest_double(d);
+  d = a.qy - b.qy;
+  return std::hypot(exact_dx, nearest_double(d));
 }
 
 }  // namespace cspace::detail

@@ -26,11 +26,19 @@ struct ExactNode {
 
 /// The node of an exact point.
 ExactNode make_node(const CPoint& p);
+/// The node of the point (x, y) (reduced fractions) without its CGAL point (`exact` is left at
+/// the origin): for code that needs only the predicates here, without CGAL's costs.
+ExactNode make_node(const mpq_class& x, const mpq_class& y);
 
 /// Sign of the turn a → b → c (+1 left, −1 right, 0 collinear), exactly: error-free double
 /// expansions when all three have doubles_exact, else integer arithmetic. (Callers filter
 /// with doubles first; this is the exact stage.)
 int exact_orientation(const ExactNode& a, const ExactNode& b, const ExactNode& c);
+
+/// The Euclidean distance, the double nearest to the exact one's square root as computed from
+/// the exact coordinate differences. (The doubles of nearby points far from the origin, 1e9 +
+/// 1e-6 and 1e9 + 2e-6, differ by up to 10 % from their exact difference.)
+double exact_distance(const ExactNode& a, const ExactNode& b);
 
 /// Sign of the lexicographic (x, then y) comparison of a and b, exactly.
 int exact_compare_xy(const ExactNode& a, const ExactNode& b);

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // Error types, status names and the library version.
 #include <cspace/error.hpp>
+#include <cspace/shortest_path.hpp>
 #include <cspace/status.hpp>
 #include <cspace/version.hpp>
 
@@ -31,6 +32,14 @@ std::optional<PathStatus> path_status_from_string(std::string_view name) {
   for (int i = 0; i < static_cast<int>(std::size(kStatusNames)); ++i) {
     if (name == kStatusNames[i]) return static_cast<PathStatus>(i);
   }
+  return std::nullopt;
+}
+
+const char* to_string(Pinches pinches) { return pinches == Pinches::closed ? "closed" : "open"; }
+
+std::optional<Pinches> pinches_from_string(std::string_view name) {
+  if (name == "open") return Pinches::open;
+  if (name == "closed") return Pinches::closed;
   return std::nullopt;
 }
 

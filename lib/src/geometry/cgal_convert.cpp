@@ -34,6 +34,7 @@ mpq_class to_mpq(const Decimal& d) {
 double nearest_double(const mpq_class& q) {
   const double toward_zero = q.get_d();
   if (!std::isfinite(toward_zero)) return toward_zero;
+  if (q == toward_zero) return toward_zero;  // a double already (integers, halves: the usual case)
   const double away = std::nextafter(toward_zero, sgn(q) < 0 ? -HUGE_VAL : HUGE_VAL);
   if (!std::isfinite(away)) return toward_zero;
   // Compare the two distances exactly; ties go to the even significand as in IEEE rounding.

@@ -108,6 +108,46 @@ bool Geometry::enters_exterior(int v, int toward) const {
   return false;
 }
 
+bool Geometry::crosses_pinch(int v, int a, int b) const {
+  if (wedges_end(v) - wedges_begin(v) < 2) return false;
+  int sides = 0;  // bit 0: a wedge on the left of a -> b, bit 1: one on the right
+  for (const Wedge* w = wedges_begin(v); w != wedges_end(v); ++w) {
+    const int s1 = orientation(a, b, w->prev), s2 = orientation(a, b, w->next);
+    int side = s1 != 0 ? s1 : s2;
+    if (side == 0) {
+      // A straight wedge along the line: the half-plane left of v -> prev, which is the right
+      // of a -> b when prev lies on a's side of v.
+      side = compare_xy(v, w->prev) == compare_xy(v, a) ? -1 : 1;
+    }
+    sides |= side > 0 ? 1 : 2;
+  }
+  return sides == 3;
+}
+
+int Geometry::sector_of(int v, int u) const {
+  const Wedge* first = wedges_begin(v);
+  const std::ptrdiff_t count = wedges_end(v) - first;
+  if (count < 2) return 0;
+  // Clockwise angle from the direction v -> u, as (class, ray): 0 for the direction itself,
+  // 1 right of it, 2 opposite, 3 left of it; within a class, a ray clockwise of another is later.
+  auto cls = [&](int r) {
+    const int o = orientation(v, u, r);
+    if (o < 0) return 1;
+    if (o > 0) return 3;
+    return compare_xy(v, u) == compare_xy(v, r) ? 0 : 2;
+  };
+  int best = 0;
+  int best_cls = cls(first[0].next);
+  for (std::ptrdiff_t i = 1; i < count; ++i) {
+    const int c = cls(first[i].next);
+    if (c < best_cls || (c == best_cls && (c == 1 || c == 3) && orientation(v, first[best].next, first[i].next) > 0)) {
+      best = static_cast<int>(i);
+      best_cls = c;
+    }
+  }
+  return best;
+}
+
 bool Geometry::is_convex_corner(int v) const {
   for (const Wedge* w = wedges_begin(v); w != wedges_end(v); ++w) {
     if (w->turn > 0) return true;
@@ -128,7 +168,9 @@ bool visible_naive(const Geometry& g, int p, int q) {
   if (g.enters_exterior(p, q) || g.enters_exterior(q, p)) return false;
   // Boundary vertices inside the segment: the segment must not turn into the exterior there.
   for (int v = 0; v < g.base_size(); ++v) {
-    if (g.strictly_between(p, v, q) && (g.enters_exterior(v, p) || g.enters_exterior(v, q))) return false;
+    if (!g.strictly_between(p, v, q)) continue;
+    if (g.enters_exterior(v, p) || g.enters_exterior(v, q)) return false;
+    if (g.closed_pinches() && g.crosses_pinch(v, p, q)) return false;
   }
   for (const Edge& e : g.edges()) {
     // Edges touching the segment only at a vertex are settled by that vertex's wedges.
@@ -511,7 +553,9 @@ class ArcSweep {
     if (blocked) return false;
     if (exterior_toward_p(w)) return false;
     if (!in_free_directions_ && g_.enters_exterior(p_, w)) return false;
-    return !after_previous || !g_.enters_exterior(previous, w);
+    if (!after_previous) return true;
+    if (g_.enters_exterior(previous, w)) return false;
+    return !g_.closed_pinches() || !g_.crosses_pinch(previous, p_, w);
   }
 
   // The ray moves past w: edges ending at w leave, then edges starting at w enter. Only edges

@@ -80,6 +80,18 @@ class Geometry {
   bool enters_exterior(int v, int toward) const;
   /// True when some wedge at v is a convex corner of an obstacle (exterior angle < 180°).
   bool is_convex_corner(int v) const;
+  /// Closed pinches (Pinches::closed): a segment through a pinch may not pass from one of its
+  /// free sectors into another (sees the sweep and the naive test).
+  void set_closed_pinches(bool closed) { closed_pinches_ = closed; }
+  bool closed_pinches() const { return closed_pinches_; }
+  /// For v strictly inside the segment a-b, with neither direction from v into the exterior:
+  /// do the two directions lie in different free sectors of v (wedges on both sides of the
+  /// line)? Always false at a node with fewer than two wedges. Exact.
+  bool crosses_pinch(int v, int a, int b) const;
+  /// The free sector at v holding the direction towards u, as the index of the wedge it
+  /// follows counter-clockwise (the first wedge's `next` side met turning clockwise from the
+  /// direction); 0 at a node with fewer than two wedges. Exact.
+  int sector_of(int v, int u) const;
   /// True when the line through u and v is tangent at v to some convex obstacle corner of v:
   /// that wedge's two boundary neighbours lie on one closed side of the line.
   bool tangent_at(int v, int u) const;
@@ -106,6 +118,7 @@ class Geometry {
   const Node* base_data_;
   const Node* extra_data_;
   int base_count_;
+  bool closed_pinches_ = false;
   double orientation_bound_;  // |double determinant - exact| is below this for any three nodes
   double coordinate_bound_;   // |double coordinate - exact| is below this for any node
 };

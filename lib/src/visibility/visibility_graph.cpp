@@ -11,11 +11,13 @@
 #include "detail/scene_checks.hpp"
 #include "detail/text.hpp"
 #include "visibility/geometry.hpp"
+#include "visibility/query_region.hpp"
 #include "visibility/search_graph.hpp"
 
 #include <boost/graph/astar_search.hpp>
 #include <boost/graph/dijkstra_shortest_paths.hpp>
 
+#include <algorithm>
 #include <atomic>
 #include <exception>
 #include <chrono>
@@ -40,12 +42,6 @@ double seconds_since(Clock::time_point t0) {
 
 using Graph = vis::SearchGraph;
 
-vis::Node make_node(const CPoint& p) {
-  vis::Node n;
-  static_cast<detail::ExactNode&>(n) = detail::make_node(p);
-  return n;
-}
-
 Point2 approx(const vis::Node& n) { return {n.x, n.y}; }
 
 struct Found {};
@@ -62,19 +58,7 @@ struct StopAtGoal : Base {
   }
 };
 
-// Euclidean distance from the exact coordinate differences. The doubles of nearby points far
-// from the origin (1e9 + 1e-6 and 1e9 + 2e-6) differ by up to 10 % from their exact difference;
-// the exact difference rounded to the nearest double is within half a unit in the last place.
-double exact_distance(const vis::Node& a, const vis::Node& b) {
-  // The doubles suffice when their errors are below 2^-45 of the difference (the usual case).
-  const double dx = a.x - b.x, dy = a.y - b.y;
-  if (a.err + b.err <= 0x1p-45 * std::max(std::fabs(dx), std::fabs(dy))) return std::hypot(dx, dy);
-  thread_local mpq_class d;
-  d = a.qx - b.qx;
-  const double exact_dx = detail::nearest_double(d);
-  d = a.qy - b.qy;
-  return std::hypot(exact_dx, detail::nearest_double(d));
-}
+using detail::exact_distance;
 
 // A*'s heuristic: the straight-line distance to the goal, from exact differences like the
 // edge weights (doubles far from the origin could overestimate it and lose optimality).
@@ -96,18 +80,16 @@ class EuclideanToGoal : public boost::astar_heuristic<Graph, double> {
 }  // namespace
 
 struct VisibilityGraph::Impl {
-  Scene scene;                    // with a workspace
-  bool cspace = false;            // planning among C-obstacles
-  Polygon robot;
-  double theta = 0.0;
+  std::unique_ptr<detail::QueryRegion> region;  // the free region, its boundary, query placement
   VisibilityMethod method = VisibilityMethod::sweep;
-  Region free;
-  std::vector<Region> blocked;    // per obstacle: the obstacle, or its C-obstacle
-  std::unique_ptr<detail::Boundary> outline;  // the boundary of `free`: nodes, edges, wedges
-  detail::CSpace space;           // the rotation and workspace the C-obstacles were built with
+  Pinches pinches = Pinches::open;
   unsigned threads = 0;
   std::vector<int> graph_vertex;  // node -> graph vertex, -1 when not in the graph
   std::vector<int> graph_node;    // graph vertex -> node
+  // Closed pinches: a pinch is one graph vertex per free sector (consecutive ids), each with
+  // the edges leaving it through its sector; graph vertex -> its sector (Geometry::sector_of),
+  // -1 for a vertex that is not split.
+  std::vector<int> graph_sector;
   std::vector<Point2> vertex_points;  // graph vertex positions
   std::vector<const vis::Node*> vertex_nodes;  // the node of each graph vertex
   vis::ArcRows rows;              // the edges both ways, with their lengths
@@ -117,25 +99,18 @@ struct VisibilityGraph::Impl {
   mutable std::once_flag edges_made;
   double build_seconds = 0.0, visibility_seconds = 0.0;
 
-  const std::vector<vis::Node>& nodes() const { return outline->nodes(); }
-  const std::vector<vis::Edge>& boundary() const { return outline->edges(); }
+  const std::vector<vis::Node>& nodes() const { return region->outline().nodes(); }
+  const std::vector<vis::Edge>& boundary() const { return region->outline().edges(); }
   void find_edges();
-  // Where a query point lies: its node (wedges copied from the boundary where it lies on it),
-  // or, when it is not in the closed free region, the status and the reason.
-  struct Placed {
-    vis::Node node;
-    PathStatus status = PathStatus::found;
-    std::string reason;
-    std::optional<std::size_t> obstacle;
-  };
-  Placed locate(const ExactPoint2& p, bool is_start) const;
+  void split_pinches(const vis::Geometry& g);
 };
 
 void VisibilityGraph::Impl::find_edges() {
   const auto t0 = Clock::now();
   const std::vector<vis::Node> none;
   const std::vector<vis::Node>& nodes = this->nodes();
-  const vis::Geometry g(nodes, boundary(), none);
+  vis::Geometry g(nodes, boundary(), none);
+  g.set_closed_pinches(pinches == Pinches::closed);
   const int n = g.size();
   const bool reduced = method == VisibilityMethod::reduced;
   graph_vertex.assign(static_cast<std::size_t>(n), -1);
@@ -208,61 +183,61 @@ void VisibilityGraph::Impl::find_edges() {
       for (std::uint32_t j : row) rows.weights[k].push_back(exact_distance(nodes[static_cast<std::size_t>(graph_node[k])], nodes[static_cast<std::size_t>(graph_node[j])]));
     }
   }
+  graph_sector.assign(graph_node.size(), -1);
+  if (pinches == Pinches::closed) split_pinches(g);
   for (const auto& row : rows.targets) rows.arc_count += row.size();
   visibility_seconds = seconds_since(t0);
 }
 
-VisibilityGraph::Impl::Placed VisibilityGraph::Impl::locate(const ExactPoint2& p, bool is_start) const {
-  const CPoint q = detail::to_cgal(p);
-  Placed placed;
-  placed.node = make_node(q);
-  const detail::Location where = outline->locate(q);
-  if (where.free()) {
-    placed.node.wedges = outline->wedges_at(where);
-    return placed;
+void VisibilityGraph::Impl::split_pinches(const vis::Geometry& g) {
+  const std::size_t count = graph_node.size();
+  std::vector<std::size_t> first(count + 1, 0);  // new id of each vertex's first copy
+  for (std::size_t k = 0; k < count; ++k) {
+    const std::ptrdiff_t wedges = g.wedges_end(graph_node[k]) - g.wedges_begin(graph_node[k]);
+    first[k + 1] = first[k] + static_cast<std::size_t>(wedges >= 2 ? wedges : 1);
   }
-  const std::string name = std::string(is_start ? "start" : "goal") + " (" + p.x.to_string() + ", " + p.y.to_string() + ")";
-  // Not in the free region: inside some obstacle (or C-obstacle), or beyond the workspace.
-  for (std::size_t i = 0; i < blocked.size(); ++i) {
-    for (const auto& poly : blocked[i].impl().polygons) {
-      if (detail::bounded_side(poly, q) != CGAL::ON_BOUNDED_SIDE) continue;
-      placed.status = is_start ? PathStatus::start_blocked : PathStatus::goal_blocked;
-      placed.obstacle = i;
-      placed.reason = cspace ? name + " is inside the C-obstacle of " + detail::quoted(scene.obstacles[i].name) +
-                                   ": the robot there would overlap the obstacle"
-                             : name + " is inside obstacle " + detail::quoted(scene.obstacles[i].name);
-      return placed;
+  if (first[count] == count) return;  // no pinch
+  auto copies = [&](std::size_t k) { return first[k + 1] - first[k]; };
+  auto vertex_of = [&](std::size_t k, std::size_t towards) {
+    return first[k] + (copies(k) > 1 ? static_cast<std::size_t>(g.sector_of(graph_node[k], graph_node[towards])) : 0);
+  };
+  std::vector<std::vector<std::pair<std::uint32_t, double>>> split(first[count]);
+  for (std::size_t k = 0; k < count; ++k) {
+    for (std::size_t i = 0; i < rows.targets[k].size(); ++i) {
+      const std::size_t j = rows.targets[k][i];
+      split[vertex_of(k, j)].emplace_back(static_cast<std::uint32_t>(vertex_of(j, k)), rows.weights[k][i]);
     }
   }
-  // Outside every obstacle's interior yet not free: beyond the bounds or enclosures (for a
-  // robot, where it would stick out of them), or in the free space's closure only where it has
-  // no area (obstacles meeting along an edge; a robot that fits with zero clearance only).
-  if (!space.in_workspace(q)) {
-    placed.status = is_start ? PathStatus::start_outside : PathStatus::goal_outside;
-    placed.reason = name + (cspace ? " puts the robot outside the bounds or enclosures"
-                                   : " is outside the free region (beyond the bounds or enclosures)");
-  } else {
-    placed.status = is_start ? PathStatus::start_blocked : PathStatus::goal_blocked;
-    placed.reason = name + (cspace ? " puts the robot where it fits only with zero clearance (the free space has no area there)"
-                                   : " is where obstacles meet along an edge, inside their union");
+  vis::ArcRows out;
+  out.targets.resize(split.size());
+  out.weights.resize(split.size());
+  for (std::size_t v = 0; v < split.size(); ++v) {
+    std::sort(split[v].begin(), split[v].end());
+    for (const auto& [t, w] : split[v]) {
+      out.targets[v].push_back(t);
+      out.weights[v].push_back(w);
+    }
   }
-  return placed;
+  rows = std::move(out);
+  std::vector<int> nodes_of, sectors;
+  for (std::size_t k = 0; k < count; ++k) {
+    graph_vertex[static_cast<std::size_t>(graph_node[k])] = static_cast<int>(first[k]);
+    for (std::size_t c = 0; c < copies(k); ++c) {
+      nodes_of.push_back(graph_node[k]);
+      sectors.push_back(copies(k) > 1 ? static_cast<int>(c) : -1);
+    }
+  }
+  graph_node = std::move(nodes_of);
+  graph_sector = std::move(sectors);
 }
 
 VisibilityGraph::VisibilityGraph(const Scene& scene_in, const VisibilityOptions& options)
     : impl_(std::make_unique<Impl>()) {
   const auto t0 = Clock::now();
   Impl& m = *impl_;
-  m.scene = detail::with_workspace(scene_in);
   m.method = options.method;
-  m.cspace = options.robot && !options.robot->vertices.empty();
-  if (m.cspace) m.robot = *options.robot;
-  m.theta = options.theta_degrees;
-  // Each C-obstacle once, at one rotation: the free region and point location share them.
-  m.space = detail::build_cspace(m.scene, m.robot, m.theta);
-  m.blocked = std::move(m.space.blocked);
-  m.free = m.space.free;
-  m.outline = std::make_unique<detail::Boundary>(m.free);
+  m.pinches = options.pinches;
+  m.region = std::make_unique<detail::QueryRegion>(scene_in, options.robot, options.theta_degrees);
   m.threads = options.threads;
   if (m.nodes().size() >= std::numeric_limits<std::uint32_t>::max()) throw InvalidArgument("too many vertices for a visibility graph");
   m.find_edges();
@@ -292,7 +267,7 @@ const std::vector<std::pair<std::size_t, std::size_t>>& VisibilityGraph::edges()
   });
   return m.edges;
 }
-const Region& VisibilityGraph::free_region() const { return impl_->free; }
+const Region& VisibilityGraph::free_region() const { return impl_->region->free(); }
 double VisibilityGraph::build_seconds() const { return impl_->build_seconds; }
 double VisibilityGraph::visibility_seconds() const { return impl_->visibility_seconds; }
 
@@ -301,8 +276,8 @@ ShortestPath VisibilityGraph::shortest_path(const ExactPoint2& start, const Exac
   const Impl& m = *impl_;
   ShortestPath result;
   const auto t0 = Clock::now();
-  Impl::Placed placed_start = m.locate(start, true), placed_goal = m.locate(goal, false);
-  for (Impl::Placed* p : {&placed_start, &placed_goal}) {
+  detail::QueryRegion::Placed placed_start = m.region->locate(start, true), placed_goal = m.region->locate(goal, false);
+  for (detail::QueryRegion::Placed* p : {&placed_start, &placed_goal}) {
     if (p->status == PathStatus::found) continue;
     result.status = p->status;
     result.reason = p->reason;
@@ -323,7 +298,8 @@ ShortestPath VisibilityGraph::shortest_path(const ExactPoint2& start, const Exac
   std::vector<vis::Arc> from_start;
   std::vector<double> to_goal(n, std::numeric_limits<double>::infinity());
   {
-    const vis::Geometry g(m.nodes(), m.boundary(), extra);
+    vis::Geometry g(m.nodes(), m.boundary(), extra);
+    g.set_closed_pinches(m.pinches == Pinches::closed);
     std::vector<char> visible(static_cast<std::size_t>(g.size()));
     const bool reduced = m.method == VisibilityMethod::reduced;
     for (const int from : {s_node, g_node}) {
@@ -336,6 +312,7 @@ ShortestPath VisibilityGraph::shortest_path(const ExactPoint2& start, const Exac
       for (std::size_t k = 0; k < n; ++k) {
         const int v = m.graph_node[k];
         if (!visible[static_cast<std::size_t>(v)] || (reduced && !g.tangent_at(v, from))) continue;
+        if (m.graph_sector[k] >= 0 && g.sector_of(v, from) != m.graph_sector[k]) continue;  // another sector's copy
         const double w = exact_distance(g.node(from), g.node(v));
         if (from == s_node) from_start.push_back({static_cast<std::uint32_t>(k), w});
         else to_goal[k] = w;

@@ -1,0 +1,88 @@
+// SPDX-License-Identifier: MIT
+// Private (mesh module): the triangulated free region as flat arrays, exact predicates over its
+// vertices and two query points, and Polyanya's interval search on it. No CGAL type here: the
+// triangulation is built in navigation_mesh.cpp and handed over as indices.
+#pragma once
+
+#include "boundary/boundary.hpp"
+
+#include <cstddef>
+#include <vector>
+
+namespace cspace::detail::mesh {
+
+/// A free triangle: vertices (node ids of the boundary) counter-clockwise; nb[i] is the free
+/// triangle across the edge opposite v[i] (edge i runs v[i+1] -> v[i+2]), or -1 where that edge
+/// is on the boundary; nb_edge[i] is the same edge's index in nb[i].
+struct Triangle {
+  int v[3];
+  int nb[3];
+  signed char nb_edge[3];
+};
+
+/// A free triangle at a vertex: v[corner] is the vertex.
+struct FanEntry {
+  int tri;
+  int corner;
+};
+
+/// The triangulated free region. Every vertex is a boundary node, so every vertex has boundary
+/// edges, and its free triangles fall into sectors: maximal counter-clockwise runs between two
+/// boundary edges. A vertex with two or more sectors is a pinch.
+struct Mesh {
+  const std::vector<BoundaryNode>* nodes = nullptr;
+  std::vector<Triangle> tris;
+  std::vector<int> fan_start;     // per vertex, into fan (vertices + 1 entries)
+  std::vector<FanEntry> fan;      // per vertex, its triangles counter-clockwise, sector by sector
+  std::vector<int> sector_start;  // per vertex, into sector_first (vertices + 1 entries)
+  std::vector<int> sector_first;  // fan index where each sector begins (it ends where the next does)
+  std::vector<char> corner;       // per vertex: a path may bend here (a convex corner, or a pinch)
+  int vertices() const { return static_cast<int>(fan_start.size()) - 1; }
+  /// Builds the fans, sectors and corner flags from `tris` (counter-clockwise runs; throws
+  /// InternalError when a vertex has no boundary edge).
+  void finish();
+};
+
+/// The mesh vertices plus the two query points, ids vertices() and vertices() + 1, with exact
+/// orientation (a floating-point filter with an error bound, then the exact stage).
+class Points {
+ public:
+  Points(const Mesh& mesh, const ExactNode& start, const ExactNode& goal)
+      : nodes_(mesh.nodes->data()), n_(mesh.vertices()), start_(start), goal_(goal) {}
+  const ExactNode& operator[](int i) const { return i < n_ ? nodes_[i] : (i == n_ ? start_ : goal_); }
+  int start() const { return n_; }
+  int goal() const { return n_ + 1; }
+  /// Sign of the turn a -> b -> c: +1 left, -1 right, 0 collinear (exact).
+  int orient(int a, int b, int c) const;
+
+ private:
+  const BoundaryNode* nodes_;
+  int n_;
+  const ExactNode& start_;
+  const ExactNode& goal_;
+};
+
+/// Where a query point lies in the mesh: in a triangle, inside one of its edges, or at a vertex.
+struct Place {
+  enum class Kind { face, edge, vertex } kind = Kind::face;
+  int tri = -1;     // a triangle containing the point
+  int index = -1;   // edge: the edge's index in tri; vertex: the vertex's corner in tri
+  int vertex = -1;  // vertex: its id
+};
+
+/// The closed triangle t's relation to point p: the place, or kind face with tri -1 when p is
+/// outside it.
+Place place_in(const Mesh& mesh, const Points& points, int t, int p);
+
+/// What one search found.
+struct Found {
+  bool reached = false;
+  std::vector<int> points;  // point ids from start to goal: the start, the corners, the goal
+  std::size_t expanded = 0, generated = 0;
+};
+
+/// Polyanya's search from the start to the goal of `points`, placed at `start` and `goal`.
+/// `open_pinches`: a path may go through a pinch from one sector into another.
+Found search(const Mesh& mesh, const Points& points, const Place& start, const Place& goal, bool open_pinches);
+
+}  // namespace cspace::detail::mesh

@@ -1,0 +1,286 @@
+// SPDX-License-Identifier: MIT
+// NavigationMesh: the free region's constrained Delaunay triangulation (CGAL) as flat arrays,
+// query placement, and the search (polyanya.cpp).
+#include <cspace/error.hpp>
+#include <cspace/navigation_mesh.hpp>
+
+#include "detail/assert.hpp"
+#include "detail/rational.hpp"
+#include "mesh/mesh.hpp"
+#include "visibility/query_region.hpp"
+
+#include <CGAL/Constrained_Delaunay_triangulation_2.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Triangulation_face_base_with_info_2.h>
+#include <CGAL/Triangulation_vertex_base_with_info_2.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cstdint>
+#include <tuple>
+#include <limits>
+#include <utility>
+
+namespace cspace {
+
+namespace mesh = detail::mesh;
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+// Finds a triangle near a point (a hint for exact placement): the triangulation's own walk,
+// in doubles. Kept behind an interface so the mesh holds whichever kernel built it.
+class Locator {
+ public:
+  virtual ~Locator() = default;
+  /// A free triangle at or near (x, y), or -1.
+  virtual int near(double x, double y) const = 0;
+};
+
+template <class K>
+class Cdt final : public Locator {
+ public:
+  using Vb = CGAL::Triangulation_vertex_base_with_info_2<int, K>;
+  using Fb = CGAL::Constrained_triangulation_face_base_2<K, CGAL::Triangulation_face_base_with_info_2<int, K>>;
+  using Tds = CGAL::Triangulation_data_structure_2<Vb, Fb>;
+  using Triangulation = CGAL::Constrained_Delaunay_triangulation_2<K, Tds, CGAL::No_constraint_intersection_tag>;
+  using Point = typename K::Point_2;
+
+  // Triangulates the boundary's nodes with its edges as constraints and fills `out` with the
+  // free triangles: those left of a boundary edge, and those reached from them without
+  // crossing one.
+  Cdt(const detail::Boundary& boundary, std::vector<Point> points, mesh::Mesh& out) {
+    const int n = static_cast<int>(points.size());
+    std::vector<std::pair<Point, int>> with_ids;
+    with_ids.reserve(points.size());
+    for (int i = 0; i < n; ++i) with_ids.emplace_back(points[static_cast<std::size_t>(i)], i);
+    cdt_.insert(with_ids.begin(), with_ids.end());
+    std::vector<typename Triangulation::Vertex_handle> handle(static_cast<std::size_t>(n));
+    for (auto v : cdt_.finite_vertex_handles()) handle[static_cast<std::size_t>(v->info())] = v;
+    for (const auto& e : boundary.edges()) cdt_.insert_constraint(handle[static_cast<std::size_t>(e.a)], handle[static_cast<std::size_t>(e.b)]);
+    for (auto f : cdt_.all_face_handles()) f->info() = -1;
+    std::vector<typename Triangulation::Face_handle> stack;
+    int count = 0;
+    for (const auto& e : boundary.edges()) {
+      typename Triangulation::Face_handle f;
+      int i;
+      const bool found = cdt_.is_edge(handle[static_cast<std::size_t>(e.a)], handle[static_cast<std::size_t>(e.b)], f, i);
+      CSPACE_ASSERT(found, "every boundary edge is an edge of the triangulation");
+      if (f->vertex(cdt_.ccw(i)) != handle[static_cast<std::size_t>(e.a)]) {
+        const auto g = f->neighbor(i);
+        i = cdt_.mirror_index(f, i);
+        f = g;
+      }
+      if (f->info() >= 0) continue;
+      f->info() = count++;
+      stack.push_back(f);
+      while (!stack.empty()) {
+        const auto h = stack.back();
+        stack.pop_back();
+        CSPACE_ASSERT(!cdt_.is_infinite(h), "the free region is closed by its boundary");
+        for (int k = 0; k < 3; ++k) {
+          if (h->is_constrained(k)) continue;
+          const auto g = h->neighbor(k);
+          if (g->info() >= 0) continue;
+          g->info() = count++;
+          stack.push_back(g);
+        }
+      }
+    }
+    out.tris.assign(static_cast<std::size_t>(count), {});
+    for (auto f : cdt_.all_face_handles()) {
+      if (f->info() < 0) continue;
+      mesh::Triangle& t = out.tris[static_cast<std::size_t>(f->info())];
+      for (int k = 0; k < 3; ++k) {
+        t.v[k] = f->vertex(k)->info();
+        const auto g = f->neighbor(k);
+        const bool open = !f->is_constrained(k) && g->info() >= 0;
+        t.nb[k] = open ? g->info() : -1;
+        t.nb_edge[k] = static_cast<signed char>(open ? cdt_.mirror_index(f, k) : -1);
+      }
+    }
+  }
+
+  int near(double x, double y) const override {
+    // The last face found on this thread, as the next walk's start (queries on one thread tend
+    // to be near one another); only when it is this triangulation's.
+    thread_local Hint hint;
+    typename Triangulation::Face_handle start;
+    if (hint.owner == id_) start = hint.face;
+    const auto f = cdt_.locate(Point(x, y), start);
+    if (f == typename Triangulation::Face_handle()) return -1;
+    hint = {id_, f};
+    if (!cdt_.is_infinite(f) && f->info() >= 0) return f->info();
+    // In an obstacle's face (a point on the boundary, or a rounding off it): a free neighbour.
+    for (int k = 0; k < 3; ++k) {
+      const auto g = f->neighbor(k);
+      if (!cdt_.is_infinite(g) && g->info() >= 0) return g->info();
+    }
+    return -1;
+  }
+
+ private:
+  struct Hint {
+    std::uint64_t owner = 0;
+    typename Triangulation::Face_handle face;
+  };
+  Triangulation cdt_;
+  std::uint64_t id_ = next_id();  // tells this triangulation's hints from another's
+  static std::uint64_t next_id() {
+    static std::atomic<std::uint64_t> ids{0};
+    return ++ids;
+  }
+};
+
+}  // namespace
+
+struct NavigationMesh::Impl {
+  std::unique_ptr<detail::QueryRegion> region;
+  Pinches pinches = Pinches::open;
+  mesh::Mesh mesh;
+  std::unique_ptr<Locator> locator;
+  double build_seconds = 0, mesh_seconds = 0;
+
+  // The exact place of point id `p` of `points` in the mesh, or kind face with tri -1 when it
+  // is not in the closed free region.
+  mesh::Place place(const mesh::Points& points, int p) const {
+    const detail::ExactNode& q = points[p];
+    const int hint = locator->near(q.x, q.y);
+    if (hint >= 0) {
+      // The walk in doubles lands in the right triangle or next to it (the point may be a
+      // rounding away from where its double is): try it and its neighbours' neighbours.
+      const mesh::Place at = mesh::place_in(mesh, points, hint, p);
+      if (at.tri >= 0) return at;
+      const mesh::Triangle& t = mesh.tris[static_cast<std::size_t>(hint)];
+      for (int v : t.v) {
+        for (int i = mesh.fan_start[static_cast<std::size_t>(v)]; i < mesh.fan_start[static_cast<std::size_t>(v) + 1]; ++i) {
+          const mesh::Place near = mesh::place_in(mesh, points, mesh.fan[static_cast<std::size_t>(i)].tri, p);
+          if (near.tri >= 0) return near;
+        }
+      }
+    }
+    // Not found near the hint: every triangle (points outside the free region end here, and
+    // the caller then finds out why).
+    for (int t = 0; t < static_cast<int>(mesh.tris.size()); ++t) {
+      const mesh::Place at = mesh::place_in(mesh, points, t, p);
+      if (at.tri >= 0) return at;
+    }
+    return {};
+  }
+};
+
+NavigationMesh::NavigationMesh(const Scene& scene, const NavigationMeshOptions& options) : impl_(std::make_unique<Impl>()) {
+  const auto t0 = Clock::now();
+  Impl& m = *impl_;
+  m.pinches = options.pinches;
+  m.region = std::make_unique<detail::QueryRegion>(scene, options.robot, options.theta_degrees);
+  const auto t1 = Clock::now();
+  const detail::Boundary& outline = m.region->outline();
+  const auto& nodes = outline.nodes();
+  if (nodes.size() >= static_cast<std::size_t>(std::numeric_limits<int>::max() / 4)) throw InvalidArgument("too many vertices for a navigation mesh");
+  m.mesh.nodes = &nodes;
+  if (!nodes.empty()) {
+    // Coordinates that are doubles exactly are triangulated with CGAL's filtered double kernel
+    // (its predicates are exact); others with the exact-construction kernel.
+    const bool doubles = std::all_of(nodes.begin(), nodes.end(), [](const detail::BoundaryNode& n) { return n.doubles_exact; });
+    if (doubles) {
+      using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+      std::vector<K::Point_2> points;
+      points.reserve(nodes.size());
+      for (const auto& n : nodes) points.emplace_back(n.x, n.y);
+      m.locator = std::make_unique<Cdt<K>>(outline, std::move(points), m.mesh);
+    } else {
+      using K = detail::Kernel;
+      std::vector<K::Point_2> points;
+      points.reserve(nodes.size());
+      for (const auto& n : nodes) points.push_back(n.exact);
+      m.locator = std::make_unique<Cdt<K>>(outline, std::move(points), m.mesh);
+    }
+  }
+  m.mesh.finish();
+  m.mesh_seconds = seconds_since(t1);
+  m.build_seconds = seconds_since(t0);
+}
+
+NavigationMesh::~NavigationMesh() = default;
+NavigationMesh::NavigationMesh(NavigationMesh&&) noexcept = default;
+NavigationMesh& NavigationMesh::operator=(NavigationMesh&&) noexcept = default;
+
+std::size_t NavigationMesh::vertex_count() const { return static_cast<std::size_t>(impl_->mesh.vertices()); }
+std::size_t NavigationMesh::triangle_count() const { return impl_->mesh.tris.size(); }
+std::vector<std::array<Point2, 3>> NavigationMesh::triangles() const {
+  const Impl& m = *impl_;
+  std::vector<std::array<Point2, 3>> out;
+  out.reserve(m.mesh.tris.size());
+  for (const mesh::Triangle& t : m.mesh.tris) {
+    std::array<Point2, 3> tri;
+    for (int k = 0; k < 3; ++k) {
+      const auto& n = (*m.mesh.nodes)[static_cast<std::size_t>(t.v[k])];
+      tri[static_cast<std::size_t>(k)] = Point2(n.x, n.y);
+    }
+    out.push_back(tri);
+  }
+  return out;
+}
+const Region& NavigationMesh::free_region() const { return impl_->region->free(); }
+double NavigationMesh::build_seconds() const { return impl_->build_seconds; }
+double NavigationMesh::mesh_seconds() const { return impl_->mesh_seconds; }
+Pinches NavigationMesh::pinches() const { return impl_->pinches; }
+
+ShortestPath NavigationMesh::shortest_path(const ExactPoint2& start, const ExactPoint2& goal) const {
+  const Impl& m = *impl_;
+  ShortestPath result;
+  const auto t0 = Clock::now();
+  const detail::ExactNode s = detail::make_node(detail::to_mpq(start.x), detail::to_mpq(start.y));
+  const detail::ExactNode t = detail::make_node(detail::to_mpq(goal.x), detail::to_mpq(goal.y));
+  const mesh::Points points(m.mesh, s, t);
+  const mesh::Place from = m.mesh.tris.empty() ? mesh::Place{} : m.place(points, points.start());
+  const mesh::Place to = m.mesh.tris.empty() ? mesh::Place{} : m.place(points, points.goal());
+  for (const auto& [place, at, is_start] : {std::tuple{from, &start, true}, std::tuple{to, &goal, false}}) {
+    if (place.tri >= 0) continue;
+    const detail::QueryRegion::Placed refused = m.region->refuse(*at, is_start);
+    result.status = refused.status;
+    result.reason = refused.reason;
+    result.obstacle = refused.obstacle;
+    return result;
+  }
+  result.connect_seconds = seconds_since(t0);
+  if (start == goal) {
+    result.status = PathStatus::found;
+    result.points = {start.approx(), goal.approx()};
+    return result;
+  }
+  const auto t1 = Clock::now();
+  const mesh::Found found = mesh::search(m.mesh, points, from, to, m.pinches == Pinches::open);
+  result.search_seconds = seconds_since(t1);
+  result.settled = found.expanded;
+  result.query_edges = found.generated;
+  if (!found.reached) {
+    result.status = PathStatus::no_path;
+    result.reason = m.pinches == Pinches::closed ? "start and goal are in different components of the free region (pinches closed)"
+                                                 : "start and goal are in different components of the free region";
+    return result;
+  }
+  result.status = PathStatus::found;
+  // The reported length is the nearest double of the exact sum, as the visibility graph's.
+  std::vector<detail::RootTerm> lengths;
+  const detail::ExactNode* previous = nullptr;
+  for (int id : found.points) {
+    const detail::ExactNode& here = points[id];
+    if (previous && here.qx == previous->qx && here.qy == previous->qy) continue;
+    result.points.emplace_back(here.x, here.y);
+    if (previous) {
+      const mpq_class dx = here.qx - previous->qx, dy = here.qy - previous->qy;
+      lengths.push_back({1, dx * dx + dy * dy});
+    }
+    previous = &here;
+  }
+  if (result.points.size() == 1) result.points.push_back(result.points.front());
+  result.length = detail::nearest_root_sum(lengths);
+  return result;
+}
+
+}  // namespace cspace

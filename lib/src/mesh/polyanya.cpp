@@ -1,0 +1,510 @@
+// SPDX-License-Identifier: MIT
+// Polyanya's interval search (Cui, Harabor, Grastien, IJCAI 2017) on the triangulated free
+// region, with exact predicates.
+//
+// A search node is a root (the start, or a corner the path bends at) and a cone of directions
+// from it that crosses one triangle edge into the triangle beyond (Polyanya's interval is the
+// cone's cut through that edge). Expanding the node splits the cone at the triangle's third
+// vertex into the parts that leave through its other two edges (the observable successors).
+// Polyanya's non-observable successors (the regions behind a corner, turned into from there)
+// are generated here when the corner itself is expanded: a corner seen inside or on the edge of
+// a cone becomes a candidate root with g = g(root) + |root corner|, kept only when no better g
+// is known for it (Polyanya's root-level pruning), and expanding it sends cones into the part
+// of its sector that is hidden behind it: from the straight continuation of the incoming
+// direction round to the sector's boundary edge, on each side where that edge comes before the
+// direction back to the root (a bend elsewhere would not be taut). With open pinches, a corner
+// at a pinch also sends cones into every other sector (a path may go through it).
+#include "mesh/mesh.hpp"
+
+#include "detail/assert.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <queue>
+
+namespace cspace::detail::mesh {
+
+int Points::orient(int a, int b, int c) const {
+  if (a == b || b == c || a == c) return 0;
+  const ExactNode& p = (*this)[a];
+  const ExactNode& q = (*this)[b];
+  const ExactNode& r = (*this)[c];
+  const double bx = q.x - p.x, by = q.y - p.y, cx = r.x - p.x, cy = r.y - p.y;
+  const double t1 = bx * cy, t2 = by * cx;
+  const double d = t1 - t2;
+  // Shewchuk's bound for exact double inputs (3u + 16u^2 of the products' magnitudes, here
+  // doubled), plus the effect of coordinates that are only within `err` of the exact values:
+  // each difference moves by at most 2 err, so the determinant by at most
+  // 2 err (|bx| + |by| + |cx| + |cy|) + 8 err^2 (here doubled as well).
+  const double err = std::max({p.err, q.err, r.err});
+  double bound = 6.7e-16 * (std::fabs(t1) + std::fabs(t2));
+  if (err > 0) bound += 4 * err * (std::fabs(bx) + std::fabs(by) + std::fabs(cx) + std::fabs(cy) + 4 * err);
+  bound = std::max(bound, 1e-290);  // below this the products may have underflowed
+  if (d > bound) return 1;
+  if (d < -bound) return -1;
+  return exact_orientation(p, q, r);
+}
+
+namespace {
+
+int next(int i) { return i == 2 ? 0 : i + 1; }
+int prev(int i) { return i == 0 ? 2 : i - 1; }
+
+int corner_of(const Triangle& t, int v) {
+  for (int k = 0; k < 3; ++k) {
+    if (t.v[k] == v) return k;
+  }
+  return -1;
+}
+
+}  // namespace
+
+void Mesh::finish() {
+  const int n = static_cast<int>(nodes->size());
+  std::vector<int> count(static_cast<std::size_t>(n) + 1, 0);
+  for (const Triangle& t : tris) {
+    for (int v : t.v) ++count[static_cast<std::size_t>(v) + 1];
+  }
+  std::vector<int> unordered_start(count.size(), 0);
+  for (int v = 0; v < n; ++v) unordered_start[static_cast<std::size_t>(v) + 1] = unordered_start[static_cast<std::size_t>(v)] + count[static_cast<std::size_t>(v) + 1];
+  std::vector<FanEntry> unordered(static_cast<std::size_t>(unordered_start.back()));
+  std::vector<int> fill(unordered_start.begin(), unordered_start.end() - 1);
+  for (int t = 0; t < static_cast<int>(tris.size()); ++t) {
+    for (int k = 0; k < 3; ++k) unordered[static_cast<std::size_t>(fill[static_cast<std::size_t>(tris[static_cast<std::size_t>(t)].v[k])]++)] = {t, k};
+  }
+  fan_start = unordered_start;
+  fan.assign(unordered.size(), {});
+  sector_start.assign(static_cast<std::size_t>(n) + 1, 0);
+  sector_first.clear();
+  corner.assign(static_cast<std::size_t>(n), 0);
+  for (int v = 0; v < n; ++v) {
+    int out = fan_start[static_cast<std::size_t>(v)];
+    const int end = fan_start[static_cast<std::size_t>(v) + 1];
+    sector_start[static_cast<std::size_t>(v)] = static_cast<int>(sector_first.size());
+    // A sector begins at a triangle whose clockwise side (the edge v -> v[k+1]) is a boundary
+    // edge, and runs counter-clockwise (across v[k+2] -> v) to a triangle whose other side is.
+    for (int i = fan_start[static_cast<std::size_t>(v)]; i < end; ++i) {
+      FanEntry e = unordered[static_cast<std::size_t>(i)];
+      if (tris[static_cast<std::size_t>(e.tri)].nb[prev(e.corner)] >= 0) continue;
+      sector_first.push_back(out);
+      for (;;) {
+        CSPACE_ASSERT(out < end, "a vertex's fan runs round more triangles than it has");
+        fan[static_cast<std::size_t>(out++)] = e;
+        const Triangle& t = tris[static_cast<std::size_t>(e.tri)];
+        const int nb = t.nb[next(e.corner)];
+        if (nb < 0) break;
+        e = {nb, corner_of(tris[static_cast<std::size_t>(nb)], v)};
+      }
+    }
+    CSPACE_ASSERT(out == end, "a mesh vertex has triangles all round it (every vertex is on the boundary)");
+    const BoundaryNode& node = (*nodes)[static_cast<std::size_t>(v)];
+    const bool convex = std::any_of(node.turns.begin(), node.turns.end(), [](signed char t) { return t > 0; });
+    const bool pinch = static_cast<int>(sector_first.size()) - sector_start[static_cast<std::size_t>(v)] >= 2;
+    corner[static_cast<std::size_t>(v)] = convex || pinch;
+  }
+  sector_start[static_cast<std::size_t>(n)] = static_cast<int>(sector_first.size());
+}
+
+Place place_in(const Mesh& mesh, const Points& points, int t, int p) {
+  const Triangle& tri = mesh.tris[static_cast<std::size_t>(t)];
+  int side[3];
+  int zeros = 0;
+  for (int k = 0; k < 3; ++k) {
+    side[k] = points.orient(tri.v[next(k)], tri.v[prev(k)], p);  // against edge k
+    if (side[k] < 0) return {};
+    zeros += side[k] == 0;
+  }
+  Place place;
+  place.tri = t;
+  if (zeros == 0) {
+    place.kind = Place::Kind::face;
+  } else if (zeros == 1) {
+    place.kind = Place::Kind::edge;
+    place.index = side[0] == 0 ? 0 : side[1] == 0 ? 1 : 2;
+  } else {
+    // On two edges: at the vertex they share, the one opposite the third.
+    place.kind = Place::Kind::vertex;
+    place.index = side[0] != 0 ? 0 : side[1] != 0 ? 1 : 2;
+    place.vertex = tri.v[place.index];
+  }
+  return place;
+}
+
+namespace {
+
+// A direction from a root: towards point p (sign +1) or away from it (sign -1).
+struct Dir {
+  int p;
+  int sign;
+};
+
+struct Root {
+  int point;
+  int parent;  // root index, -1 for the start
+  double g;
+};
+
+struct Cone {
+  int root;
+  int tri;    // the triangle the cone enters
+  int entry;  // through its edge `entry`
+  Dir left, right;
+};
+
+struct Entry {
+  double f, g;
+  int kind;  // 0 cone, 1 corner, 2 goal
+  int id;    // cone index, vertex, root index
+  bool operator<(const Entry& o) const { return f > o.f || (f == o.f && g < o.g); }  // a min-heap on f, deeper first
+};
+
+// Per-thread buffers, reused from query to query: the best g known per corner.
+struct Scratch {
+  std::vector<double> best_g, done_g;
+  std::vector<int> best_parent;
+  std::vector<std::uint32_t> stamp;
+  std::uint32_t current = 0;
+  std::vector<Root> roots;
+  std::vector<Cone> cones;
+  std::vector<Entry> heap;
+};
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+// The heuristic is shrunk by this factor so rounding in its doubles never makes it exceed the
+// true distance (the search would then risk popping the goal through a longer path first).
+constexpr double kShrink = 1.0 - 0x1p-40;
+
+class Search {
+ public:
+  Search(const Mesh& mesh, const Points& points, const Place& goal, bool open_pinches, Scratch& s)
+      : m_(mesh), pts_(points), open_(open_pinches), s_(s) {
+    const std::size_t n = static_cast<std::size_t>(mesh.vertices());
+    if (s_.stamp.size() != n) {
+      s_.stamp.assign(n, 0);
+      s_.best_g.assign(n, kInf);
+      s_.done_g.assign(n, kInf);
+      s_.best_parent.assign(n, -1);
+      s_.current = 0;
+    }
+    if (++s_.current == 0) {  // the stamps wrapped round: start afresh
+      std::fill(s_.stamp.begin(), s_.stamp.end(), 0);
+      s_.current = 1;
+    }
+    s_.roots.clear();
+    s_.cones.clear();
+    s_.heap.clear();
+    // The triangles that hold the goal (closed): one, the two at an edge, or a vertex's fan.
+    if (goal.kind == Place::Kind::vertex) {
+      for (int i = m_.fan_start[static_cast<std::size_t>(goal.vertex)]; i < m_.fan_start[static_cast<std::size_t>(goal.vertex) + 1]; ++i) {
+        goal_tris_.push_back(m_.fan[static_cast<std::size_t>(i)].tri);
+      }
+    } else {
+      goal_tris_.push_back(goal.tri);
+      if (goal.kind == Place::Kind::edge) {
+        const int nb = m_.tris[static_cast<std::size_t>(goal.tri)].nb[goal.index];
+        if (nb >= 0) goal_tris_.push_back(nb);
+      }
+    }
+    const ExactNode& t = pts_[pts_.goal()];
+    gx_ = t.x;
+    gy_ = t.y;
+  }
+
+  Found run(const Place& start) {
+    Found found;
+    const int root = add_root(start.kind == Place::Kind::vertex ? start.vertex : pts_.start(), -1, 0.0);
+    if (start.kind == Place::Kind::vertex) {
+      const int c = start.vertex;
+      touch(c);
+      s_.best_g[static_cast<std::size_t>(c)] = 0.0;
+      s_.done_g[static_cast<std::size_t>(c)] = 0.0;
+      // From a vertex (a pinch too) the start may leave into every sector.
+      for (int i = m_.fan_start[static_cast<std::size_t>(c)]; i < m_.fan_start[static_cast<std::size_t>(c) + 1]; ++i) {
+        emit_fan(root, m_.fan[static_cast<std::size_t>(i)]);
+      }
+    } else if (start.kind == Place::Kind::face) {
+      const Triangle& t = tri(start.tri);
+      for (int k = 0; k < 3; ++k) emit(root, start.tri, k, {t.v[prev(k)], 1}, {t.v[next(k)], 1});
+    } else {
+      // Inside an edge: through the other two edges of each triangle at it.
+      int t = start.tri, k = start.index;
+      for (int side = 0; side < 2 && t >= 0; ++side) {
+        const Triangle& tr = tri(t);
+        for (int j : {next(k), prev(k)}) emit(root, t, j, {tr.v[prev(j)], 1}, {tr.v[next(j)], 1});
+        const int nb = tr.nb[k];
+        k = tr.nb_edge[k];
+        t = nb;
+      }
+    }
+    while (!s_.heap.empty()) {
+      std::pop_heap(s_.heap.begin(), s_.heap.end());
+      const Entry e = s_.heap.back();
+      s_.heap.pop_back();
+      if (e.kind == 2) {
+        found.reached = true;
+        found.points.push_back(pts_.goal());
+        for (int r = e.id; r >= 0; r = s_.roots[static_cast<std::size_t>(r)].parent) found.points.push_back(s_.roots[static_cast<std::size_t>(r)].point);
+        if (start.kind != Place::Kind::vertex) CSPACE_ASSERT(found.points.back() == pts_.start(), "a path begins at the start");
+        std::reverse(found.points.begin(), found.points.end());
+        break;
+      }
+      if (e.kind == 1) {
+        const std::size_t c = static_cast<std::size_t>(e.id);
+        if (e.g > s_.best_g[c] || s_.done_g[c] == e.g) continue;  // a better root, or done
+        s_.done_g[c] = e.g;
+        ++expanded_;
+        expand_corner(e.id, e.g, s_.best_parent[c]);
+        continue;
+      }
+      const Cone cone = s_.cones[static_cast<std::size_t>(e.id)];
+      const Root& r = s_.roots[static_cast<std::size_t>(cone.root)];
+      if (r.point < m_.vertices() && s_.best_g[static_cast<std::size_t>(r.point)] < r.g) continue;  // root since improved
+      ++expanded_;
+      expand(cone);
+    }
+    found.expanded = expanded_;
+    found.generated = generated_;
+    return found;
+  }
+
+ private:
+  const Triangle& tri(int t) const { return m_.tris[static_cast<std::size_t>(t)]; }
+  // Side of point q against the ray from root point r in direction d: +1 left, -1 right.
+  int side(int r, Dir d, int q) const { return d.sign * pts_.orient(r, d.p, q); }
+  bool in_cone(int r, Dir left, Dir right, int q) const { return side(r, left, q) <= 0 && side(r, right, q) >= 0; }
+  // Is direction d from c inside the closed angle from ray c->x counter-clockwise to c->y?
+  bool contains(int c, int x, int y, Dir d) const {
+    return d.sign * pts_.orient(c, x, d.p) >= 0 && d.sign * pts_.orient(c, d.p, y) >= 0;
+  }
+  double dist(int a, int b) const { return exact_distance(pts_[a], pts_[b]); }
+  bool is_goal_tri(int t) const { return std::find(goal_tris_.begin(), goal_tris_.end(), t) != goal_tris_.end(); }
+
+  void touch(int c) {
+    const std::size_t i = static_cast<std::size_t>(c);
+    if (s_.stamp[i] == s_.current) return;
+    s_.stamp[i] = s_.current;
+    s_.best_g[i] = kInf;
+    s_.done_g[i] = kInf;
+    s_.best_parent[i] = -1;
+  }
+  int add_root(int point, int parent, double g) {
+    s_.roots.push_back({point, parent, g});
+    return static_cast<int>(s_.roots.size()) - 1;
+  }
+  void push(Entry e) {
+    ++generated_;
+    s_.heap.push_back(e);
+    std::push_heap(s_.heap.begin(), s_.heap.end());
+  }
+
+  // A corner c seen from root `root`: a candidate root for the regions behind it.
+  void candidate(int root, int c) {
+    if (!m_.corner[static_cast<std::size_t>(c)]) return;
+    const Root& r = s_.roots[static_cast<std::size_t>(root)];
+    if (r.point == c) return;
+    touch(c);
+    const double g = r.g + dist(r.point, c);
+    if (!(g < s_.best_g[static_cast<std::size_t>(c)])) return;
+    s_.best_g[static_cast<std::size_t>(c)] = g;
+    s_.best_parent[static_cast<std::size_t>(c)] = root;
+    push({g + kShrink * dist(c, pts_.goal()), g, 1, c});
+  }
+
+  void goal_seen(int root) {
+    const Root& r = s_.roots[static_cast<std::size_t>(root)];
+    const double g = r.g + dist(r.point, pts_.goal());
+    push({g, g, 2, root});
+  }
+
+  // From a root inside the closed triangle t (or at its vertex), the cone (left, right) through
+  // edge k: the corners at the edge's ends on the cone's sides, the goal in t, and the cone
+  // into the triangle beyond.
+  void emit(int root, int t, int k, Dir left, Dir right) {
+    const Triangle& tr = tri(t);
+    const int r = s_.roots[static_cast<std::size_t>(root)].point;
+    const int x = tr.v[next(k)], y = tr.v[prev(k)];  // right and left end, seen from the root
+    if (side(r, right, x) == 0) candidate(root, x);
+    if (side(r, left, y) == 0) candidate(root, y);
+    if (is_goal_tri(t) && in_cone(r, left, right, pts_.goal())) goal_seen(root);
+    if (tr.nb[k] >= 0) push_cone(root, tr.nb[k], tr.nb_edge[k], left, right);
+  }
+  // The whole far edge of a triangle at a root vertex.
+  void emit_fan(int root, FanEntry e) {
+    const Triangle& tr = tri(e.tri);
+    emit(root, e.tri, e.corner, {tr.v[prev(e.corner)], 1}, {tr.v[next(e.corner)], 1});
+  }
+
+  void push_cone(int root, int t, int entry, Dir left, Dir right) {
+    s_.cones.push_back({root, t, entry, left, right});
+    const Root& r = s_.roots[static_cast<std::size_t>(root)];
+    push({r.g + kShrink * heuristic(s_.cones.back()), r.g, 0, static_cast<int>(s_.cones.size()) - 1});
+  }
+
+  // Polyanya's h: the shortest distance from the root through the interval to the goal (the
+  // goal mirrored across the edge's line when it is on the root's side), in doubles.
+  double heuristic(const Cone& c) const {
+    const Triangle& t = tri(c.tri);
+    const int a = t.v[next(c.entry)], b = t.v[prev(c.entry)];  // left and right end of the edge
+    const ExactNode& r = pts_[s_.roots[static_cast<std::size_t>(c.root)].point];
+    const ExactNode& pa = pts_[a];
+    const ExactNode& pb = pts_[b];
+    const double ex = pb.x - pa.x, ey = pb.y - pa.y;
+    double tx = gx_, ty = gy_;
+    const double st = ex * (ty - pa.y) - ey * (tx - pa.x), sr = ex * (r.y - pa.y) - ey * (r.x - pa.x);
+    if (st * sr > 0) {
+      // Mirror the goal across the edge's line.
+      const double len2 = ex * ex + ey * ey;
+      const double u = ((tx - pa.x) * ex + (ty - pa.y) * ey) / len2;
+      const double fx = pa.x + u * ex, fy = pa.y + u * ey;
+      tx = 2 * fx - tx;
+      ty = 2 * fy - ty;
+    }
+    double lx, ly, rx, ry;
+    endpoint(r, c.left, pa, pb, a, lx, ly);
+    endpoint(r, c.right, pa, pb, b, rx, ry);
+    const double cl = (lx - r.x) * (ty - r.y) - (ly - r.y) * (tx - r.x);
+    const double cr = (rx - r.x) * (ty - r.y) - (ry - r.y) * (tx - r.x);
+    if (cl <= 0 && cr >= 0) return std::hypot(tx - r.x, ty - r.y);
+    if (cl > 0) return std::hypot(lx - r.x, ly - r.y) + std::hypot(tx - lx, ty - ly);
+    return std::hypot(rx - r.x, ry - r.y) + std::hypot(tx - rx, ty - ry);
+  }
+  // Where the ray from r in direction d meets the line through a and b (in doubles).
+  void endpoint(const ExactNode& r, Dir d, const ExactNode& a, const ExactNode& b, int end, double& x, double& y) const {
+    if (d.sign > 0 && d.p == end) {
+      x = pts_[end].x;
+      y = pts_[end].y;
+      return;
+    }
+    const ExactNode& p = pts_[d.p];
+    const double dx = d.sign * (p.x - r.x), dy = d.sign * (p.y - r.y);
+    const double ex = b.x - a.x, ey = b.y - a.y;
+    const double den = dx * ey - dy * ex;
+    const double s = den != 0 ? ((a.x - r.x) * ey - (a.y - r.y) * ex) / den : 0.0;
+    if (!(std::isfinite(s) && s > 0)) {
+      x = pts_[end].x;
+      y = pts_[end].y;
+      return;
+    }
+    x = r.x + s * dx;
+    y = r.y + s * dy;
+  }
+
+  // The cone enters triangle t through edge `entry`: split it at the third vertex o into the
+  // parts that leave through the left edge (a, o) and the right edge (o, b).
+  void expand(const Cone& c) {
+    const Triangle& t = tri(c.tri);
+    const int r = s_.roots[static_cast<std::size_t>(c.root)].point;
+    const int o = t.v[c.entry];
+    const int sl = side(r, c.left, o), sr = side(r, c.right, o);
+    const bool inside = sl <= 0 && sr >= 0;
+    if (inside) candidate(c.root, o);
+    if (is_goal_tri(c.tri) && in_cone(r, c.left, c.right, pts_.goal())) goal_seen(c.root);
+    const int left_edge = prev(c.entry), right_edge = next(c.entry);  // opposite b, opposite a
+    if (t.nb[left_edge] >= 0 && sl <= 0) {
+      if (sr < 0) push_cone(c.root, t.nb[left_edge], t.nb_edge[left_edge], c.left, c.right);
+      else if (sl < 0) push_cone(c.root, t.nb[left_edge], t.nb_edge[left_edge], c.left, {o, 1});
+    }
+    if (t.nb[right_edge] >= 0 && sr >= 0) {
+      if (sl > 0) push_cone(c.root, t.nb[right_edge], t.nb_edge[right_edge], c.left, c.right);
+      else if (sr > 0) push_cone(c.root, t.nb[right_edge], t.nb_edge[right_edge], {o, 1}, c.right);
+    }
+  }
+
+  // Corner c, reached with g from root `parent`: cones into the regions hidden behind it.
+  void expand_corner(int c, double g, int parent) {
+    const int r = s_.roots[static_cast<std::size_t>(parent)].point;
+    const int root = add_root(c, parent, g);
+    const Dir toward{r, 1}, ahead{r, -1};
+    const int first_sector = m_.sector_start[static_cast<std::size_t>(c)];
+    const int sectors = m_.sector_start[static_cast<std::size_t>(c) + 1] - first_sector;
+    auto sector_begin = [&](int s) { return m_.sector_first[static_cast<std::size_t>(first_sector + s)]; };
+    auto sector_end = [&](int s) {
+      return s + 1 < sectors ? m_.sector_first[static_cast<std::size_t>(first_sector + s + 1)] : m_.fan_start[static_cast<std::size_t>(c) + 1];
+    };
+    auto ends = [&](int i, int& x, int& y) {
+      const FanEntry e = m_.fan[static_cast<std::size_t>(i)];
+      const Triangle& tr = tri(e.tri);
+      x = tr.v[next(e.corner)];  // clockwise side
+      y = tr.v[prev(e.corner)];  // counter-clockwise side
+    };
+    // The sector the path arrives through (the direction back to the root lies in it), and
+    // the fan triangle in it that holds the straight continuation, if any.
+    int arrival = -1, ahead_at = -1;
+    for (int s = 0; s < sectors && arrival < 0; ++s) {
+      for (int i = sector_begin(s); i < sector_end(s); ++i) {
+        int x, y;
+        ends(i, x, y);
+        if (contains(c, x, y, toward)) {
+          arrival = s;
+          break;
+        }
+      }
+    }
+    CSPACE_ASSERT(arrival >= 0, "a corner is reached through one of its sectors");
+    for (int i = sector_begin(arrival); i < sector_end(arrival); ++i) {
+      int x, y;
+      ends(i, x, y);
+      if (contains(c, x, y, ahead)) {
+        ahead_at = i;
+        break;
+      }
+    }
+    if (ahead_at >= 0) {
+      // Clockwise from the continuation (a right turn), then counter-clockwise (a left turn);
+      // each side only when the sector's boundary comes before the way back to the root.
+      for (const int step : {-1, 1}) {
+        pending_.clear();
+        bool hidden = false;
+        for (int i = ahead_at;; i += step) {
+          int x, y;
+          ends(i, x, y);
+          if (i != ahead_at && contains(c, x, y, toward)) break;  // round to the root: not hidden
+          const FanEntry e = m_.fan[static_cast<std::size_t>(i)];
+          const Dir cw{x, 1}, ccw{y, 1};
+          if (i != ahead_at) pending_.push_back({e, ccw, cw});
+          else if (step < 0 && side(c, ahead, x) != 0) pending_.push_back({e, ahead, cw});
+          else if (step > 0 && side(c, ahead, y) != 0) pending_.push_back({e, ccw, ahead});
+          if (i == (step < 0 ? sector_begin(arrival) : sector_end(arrival) - 1)) {
+            hidden = true;  // reached the sector's boundary edge
+            break;
+          }
+        }
+        if (!hidden) continue;
+        for (const Pending& p : pending_) emit(root, p.e.tri, p.e.corner, p.left, p.right);
+      }
+    }
+    if (open_ && sectors >= 2) {
+      // Through the pinch into every other sector.
+      for (int s = 0; s < sectors; ++s) {
+        if (s == arrival) continue;
+        for (int i = sector_begin(s); i < sector_end(s); ++i) emit_fan(root, m_.fan[static_cast<std::size_t>(i)]);
+      }
+    }
+  }
+
+  struct Pending {
+    FanEntry e;
+    Dir left, right;
+  };
+
+  const Mesh& m_;
+  const Points& pts_;
+  const bool open_;
+  Scratch& s_;
+  std::vector<int> goal_tris_;
+  std::vector<Pending> pending_;
+  double gx_ = 0, gy_ = 0;
+  std::size_t expanded_ = 0, generated_ = 0;
+};
+
+}  // namespace
+
+Found search(const Mesh& mesh, const Points& points, const Place& start, const Place& goal, bool open_pinches) {
+  thread_local Scratch scratch;
+  Search s(mesh, points, goal, open_pinches, scratch);
+  return s.run(start);
+}
+
+}  // namespace cspace::detail::mesh
