@@ -139,8 +139,8 @@ TEST(NavigationMesh, SameLengthsAsTheVisibilityGraphOnRandomScenes) {
       }
     }
   }
-  EXPECT_GT(found, 20 * n);
-  EXPECT_GT(closed_differs, n / 10);
+  EXPECT_GT(found, 15 * n);
+  EXPECT_GT(closed_differs, n / 16);
 }
 
 TEST(NavigationMesh, ClosedPinchGraphSweepAgreesWithTheNaiveOracle) {

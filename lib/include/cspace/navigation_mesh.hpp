@@ -51,7 +51,8 @@ class CSPACE_EXPORT NavigationMesh {
   NavigationMesh(NavigationMesh&&) noexcept;
   NavigationMesh& operator=(NavigationMesh&&) noexcept;
 
-  /// Mesh vertices: the free region's boundary vertices.
+  /// Mesh vertices: the free region's boundary vertices where the boundary turns (vertices
+  /// where it runs straight on, as where two merged obstacles met along a line, are left out).
   std::size_t vertex_count() const;
   /// Triangles of the free region.
   std::size_t triangle_count() const;

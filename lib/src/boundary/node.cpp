@@ -143,7 +143,13 @@ double exact_distance(const ExactNode& a, const ExactNode& b) {
   // else the exact difference rounded to the nearest double is within half a unit in the last
   // place.
   const double dx = a.x - b.x, dy = a.y - b.y;
-  if (a.err + b.err <= 0x1p-45 * std::max(std::fabs(dx), std::fabs(dy))) return std::hypot(dx, dy);
+  const double big = std::max(std::fabs(dx), std::fabs(dy));
+  if (a.err + b.err <= 0x1p-45 * big) {
+    // sqrt(dx² + dy²) is within an ulp or two of hypot's result, and much faster, unless the
+    // squares could under- or overflow.
+    if (big > 1e-140 && big < 1e140) return std::sqrt(dx * dx + dy * dy);
+    return std::hypot(dx, dy);
+  }
   thread_local mpq_class d;
   d = a.qx - b.qx;
   const double exact_dx = nearest_double(d);

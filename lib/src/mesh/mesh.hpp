@@ -6,6 +6,7 @@
 
 #include "boundary/boundary.hpp"
 
+#include <cmath>
 #include <cstddef>
 #include <vector>
 
@@ -37,29 +38,60 @@ struct Mesh {
   std::vector<int> sector_start;  // per vertex, into sector_first (vertices + 1 entries)
   std::vector<int> sector_first;  // fan index where each sector begins (it ends where the next does)
   std::vector<char> corner;       // per vertex: a path may bend here (a convex corner, or a pinch)
+  std::vector<char> halves;       // per vertex: small_halves() of its coordinates
+  std::vector<char> pinch;        // per vertex: two or more sectors
+  int used_vertices = 0;           // vertices with triangles (straight boundary nodes are left out)
   int vertices() const { return static_cast<int>(fan_start.size()) - 1; }
   /// Builds the fans, sectors and corner flags from `tris` (counter-clockwise runs; throws
   /// InternalError when a vertex has no boundary edge).
   void finish();
 };
 
+inline bool n_is_integer(double v) { return std::floor(v) == v; }
+
+/// True when both coordinates are exact doubles that are multiples of 1/2 below 2^24 in
+/// magnitude: for three such points every difference, product and the determinant of the
+/// orientation test are exact in doubles, so its sign needs no filter (grid maps, cell centres).
+inline bool small_halves(const ExactNode& n) {
+  auto ok = [](double v) {
+    const double h = v * 2;
+    return n_is_integer(h) && h < 0x1p25 && h > -0x1p25;
+  };
+  return n.doubles_exact && ok(n.x) && ok(n.y);
+}
+
 /// The mesh vertices plus the two query points, ids vertices() and vertices() + 1, with exact
 /// orientation (a floating-point filter with an error bound, then the exact stage).
 class Points {
  public:
   Points(const Mesh& mesh, const ExactNode& start, const ExactNode& goal)
-      : nodes_(mesh.nodes->data()), n_(mesh.vertices()), start_(start), goal_(goal) {}
+      : nodes_(mesh.nodes->data()), halves_(mesh.halves.data()), n_(mesh.vertices()), start_(start), goal_(goal),
+        start_halves_(small_halves(start)), goal_halves_(small_halves(goal)) {}
   const ExactNode& operator[](int i) const { return i < n_ ? nodes_[i] : (i == n_ ? start_ : goal_); }
   int start() const { return n_; }
   int goal() const { return n_ + 1; }
   /// Sign of the turn a -> b -> c: +1 left, -1 right, 0 collinear (exact).
-  int orient(int a, int b, int c) const;
+  [[gnu::always_inline]] int orient(int a, int b, int c) const {
+    if (halves(a) && halves(b) && halves(c)) {
+      // Exact as computed (see small_halves()).
+      const ExactNode& p = (*this)[a];
+      const ExactNode& q = (*this)[b];
+      const ExactNode& r = (*this)[c];
+      const double d = (q.x - p.x) * (r.y - p.y) - (q.y - p.y) * (r.x - p.x);
+      return d > 0 ? 1 : (d < 0 ? -1 : 0);
+    }
+    return filtered_orient(a, b, c);
+  }
 
  private:
+  int filtered_orient(int a, int b, int c) const;
+  bool halves(int i) const { return i < n_ ? halves_[i] != 0 : (i == n_ ? start_halves_ : goal_halves_); }
   const BoundaryNode* nodes_;
+  const char* halves_;
   int n_;
   const ExactNode& start_;
   const ExactNode& goal_;
+  bool start_halves_, goal_halves_;
 };
 
 /// Where a query point lies in the mesh: in a triangle, inside one of its edges, or at a vertex.

@@ -52,24 +52,49 @@ class Cdt final : public Locator {
   // Triangulates the boundary's nodes with its edges as constraints and fills `out` with the
   // free triangles: those left of a boundary edge, and those reached from them without
   // crossing one.
-  Cdt(const detail::Boundary& boundary, std::vector<Point> points, mesh::Mesh& out) {
-    const int n = static_cast<int>(points.size());
+  Cdt(const detail::Boundary& boundary, const std::vector<Point>& points, mesh::Mesh& out) {
+    // Boundary nodes where the boundary runs straight on (one wedge, turn 0: where two of the
+    // union's pieces met along a line) are left out, and the edges through them joined into one
+    // constraint: a path never bends there, and fewer vertices mean fewer triangles to search.
+    const auto& nodes = boundary.nodes();
+    const int n = static_cast<int>(nodes.size());
+    std::vector<char> keep(static_cast<std::size_t>(n), 1);
+    for (int i = 0; i < n; ++i) {
+      const auto& node = nodes[static_cast<std::size_t>(i)];
+      keep[static_cast<std::size_t>(i)] = !(node.wedges.size() == 1 && node.turns.size() == 1 && node.turns[0] == 0);
+    }
     std::vector<std::pair<Point, int>> with_ids;
     with_ids.reserve(points.size());
-    for (int i = 0; i < n; ++i) with_ids.emplace_back(points[static_cast<std::size_t>(i)], i);
+    for (int i = 0; i < n; ++i) {
+      if (keep[static_cast<std::size_t>(i)]) with_ids.emplace_back(points[static_cast<std::size_t>(i)], i);
+    }
     cdt_.insert(with_ids.begin(), with_ids.end());
     std::vector<typename Triangulation::Vertex_handle> handle(static_cast<std::size_t>(n));
     for (auto v : cdt_.finite_vertex_handles()) handle[static_cast<std::size_t>(v->info())] = v;
-    for (const auto& e : boundary.edges()) cdt_.insert_constraint(handle[static_cast<std::size_t>(e.a)], handle[static_cast<std::size_t>(e.b)]);
+    // The constraints, each from a kept node to the next kept node along its ring.
+    std::vector<std::pair<int, int>> constraints;
+    for (const auto& ring : boundary.rings()) {
+      std::size_t first = 0;
+      while (first < ring.size() && !keep[static_cast<std::size_t>(ring.nodes[first])]) ++first;
+      CSPACE_ASSERT(first < ring.size(), "a boundary ring has a corner");
+      int from = ring.nodes[first];
+      for (std::size_t k = 1; k <= ring.size(); ++k) {
+        const int v = ring.nodes[(first + k) % ring.size()];
+        if (!keep[static_cast<std::size_t>(v)]) continue;
+        constraints.emplace_back(from, v);
+        from = v;
+      }
+    }
+    for (const auto& [a, b] : constraints) cdt_.insert_constraint(handle[static_cast<std::size_t>(a)], handle[static_cast<std::size_t>(b)]);
     for (auto f : cdt_.all_face_handles()) f->info() = -1;
     std::vector<typename Triangulation::Face_handle> stack;
     int count = 0;
-    for (const auto& e : boundary.edges()) {
+    for (const auto& [a, b] : constraints) {
       typename Triangulation::Face_handle f;
       int i;
-      const bool found = cdt_.is_edge(handle[static_cast<std::size_t>(e.a)], handle[static_cast<std::size_t>(e.b)], f, i);
-      CSPACE_ASSERT(found, "every boundary edge is an edge of the triangulation");
-      if (f->vertex(cdt_.ccw(i)) != handle[static_cast<std::size_t>(e.a)]) {
+      const bool found = cdt_.is_edge(handle[static_cast<std::size_t>(a)], handle[static_cast<std::size_t>(b)], f, i);
+      CSPACE_ASSERT(found, "every boundary constraint is an edge of the triangulation");
+      if (f->vertex(cdt_.ccw(i)) != handle[static_cast<std::size_t>(a)]) {
         const auto g = f->neighbor(i);
         i = cdt_.mirror_index(f, i);
         f = g;
@@ -191,13 +216,13 @@ NavigationMesh::NavigationMesh(const Scene& scene, const NavigationMeshOptions& 
       std::vector<K::Point_2> points;
       points.reserve(nodes.size());
       for (const auto& n : nodes) points.emplace_back(n.x, n.y);
-      m.locator = std::make_unique<Cdt<K>>(outline, std::move(points), m.mesh);
+      m.locator = std::make_unique<Cdt<K>>(outline, points, m.mesh);
     } else {
       using K = detail::Kernel;
       std::vector<K::Point_2> points;
       points.reserve(nodes.size());
       for (const auto& n : nodes) points.push_back(n.exact);
-      m.locator = std::make_unique<Cdt<K>>(outline, std::move(points), m.mesh);
+      m.locator = std::make_unique<Cdt<K>>(outline, points, m.mesh);
     }
   }
   m.mesh.finish();
@@ -209,7 +234,7 @@ NavigationMesh::~NavigationMesh() = default;
 NavigationMesh::NavigationMesh(NavigationMesh&&) noexcept = default;
 NavigationMesh& NavigationMesh::operator=(NavigationMesh&&) noexcept = default;
 
-std::size_t NavigationMesh::vertex_count() const { return static_cast<std::size_t>(impl_->mesh.vertices()); }
+std::size_t NavigationMesh::vertex_count() const { return static_cast<std::size_t>(impl_->mesh.used_vertices); }
 std::size_t NavigationMesh::triangle_count() const { return impl_->mesh.tris.size(); }
 std::vector<std::array<Point2, 3>> NavigationMesh::triangles() const {
   const Impl& m = *impl_;

@@ -26,7 +26,7 @@
 
 namespace cspace::detail::mesh {
 
-int Points::orient(int a, int b, int c) const {
+int Points::filtered_orient(int a, int b, int c) const {
   if (a == b || b == c || a == c) return 0;
   const ExactNode& p = (*this)[a];
   const ExactNode& q = (*this)[b];
@@ -78,7 +78,11 @@ void Mesh::finish() {
   fan.assign(unordered.size(), {});
   sector_start.assign(static_cast<std::size_t>(n) + 1, 0);
   sector_first.clear();
+  used_vertices = 0;
   corner.assign(static_cast<std::size_t>(n), 0);
+  pinch.assign(static_cast<std::size_t>(n), 0);
+  halves.assign(static_cast<std::size_t>(n), 0);
+  for (int v = 0; v < n; ++v) halves[static_cast<std::size_t>(v)] = small_halves((*nodes)[static_cast<std::size_t>(v)]);
   for (int v = 0; v < n; ++v) {
     int out = fan_start[static_cast<std::size_t>(v)];
     const int end = fan_start[static_cast<std::size_t>(v) + 1];
@@ -99,10 +103,13 @@ void Mesh::finish() {
       }
     }
     CSPACE_ASSERT(out == end, "a mesh vertex has triangles all round it (every vertex is on the boundary)");
+    if (fan_start[static_cast<std::size_t>(v)] == end) continue;  // not a mesh vertex (a straight boundary node)
+    ++used_vertices;
     const BoundaryNode& node = (*nodes)[static_cast<std::size_t>(v)];
     const bool convex = std::any_of(node.turns.begin(), node.turns.end(), [](signed char t) { return t > 0; });
     const bool pinch = static_cast<int>(sector_first.size()) - sector_start[static_cast<std::size_t>(v)] >= 2;
     corner[static_cast<std::size_t>(v)] = convex || pinch;
+    this->pinch[static_cast<std::size_t>(v)] = pinch;
   }
   sector_start[static_cast<std::size_t>(n)] = static_cast<int>(sector_first.size());
 }
@@ -163,7 +170,7 @@ struct Entry {
 // Per-thread buffers, reused from query to query: the best g known per corner.
 struct Scratch {
   std::vector<double> best_g, done_g;
-  std::vector<int> best_parent;
+  std::vector<int> best_parent, checked_root;
   std::vector<std::uint32_t> stamp;
   std::uint32_t current = 0;
   std::vector<Root> roots;
@@ -172,6 +179,8 @@ struct Scratch {
 };
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
+// A length for the heuristic (coordinates are within 1e100, so the squares cannot overflow).
+inline double norm(double x, double y) { return std::sqrt(x * x + y * y); }
 // The heuristic is shrunk by this factor so rounding in its doubles never makes it exceed the
 // true distance (the search would then risk popping the goal through a longer path first).
 constexpr double kShrink = 1.0 - 0x1p-40;
@@ -186,6 +195,7 @@ class Search {
       s_.best_g.assign(n, kInf);
       s_.done_g.assign(n, kInf);
       s_.best_parent.assign(n, -1);
+      s_.checked_root.assign(n, -1);
       s_.current = 0;
     }
     if (++s_.current == 0) {  // the stamps wrapped round: start afresh
@@ -270,9 +280,16 @@ class Search {
   }
 
  private:
+  // A cone from a corner through the far edge of one of its triangles.
+  struct Pending {
+    FanEntry e;
+    Dir left, right;
+  };
+
   const Triangle& tri(int t) const { return m_.tris[static_cast<std::size_t>(t)]; }
   // Side of point q against the ray from root point r in direction d: +1 left, -1 right.
   int side(int r, Dir d, int q) const { return d.sign * pts_.orient(r, d.p, q); }
+  bool on_ray(int r, Dir d, int q) const { return (d.sign > 0 && d.p == q) || side(r, d, q) == 0; }
   bool in_cone(int r, Dir left, Dir right, int q) const { return side(r, left, q) <= 0 && side(r, right, q) >= 0; }
   // Is direction d from c inside the closed angle from ray c->x counter-clockwise to c->y?
   bool contains(int c, int x, int y, Dir d) const {
@@ -288,6 +305,7 @@ class Search {
     s_.best_g[i] = kInf;
     s_.done_g[i] = kInf;
     s_.best_parent[i] = -1;
+    s_.checked_root[i] = -1;
   }
   int add_root(int point, int parent, double g) {
     s_.roots.push_back({point, parent, g});
@@ -299,14 +317,19 @@ class Search {
     std::push_heap(s_.heap.begin(), s_.heap.end());
   }
 
-  // A corner c seen from root `root`: a candidate root for the regions behind it.
+  // A corner c seen from root `root`: a candidate root for the regions behind it, when there
+  // are any (most corners a cone passes hide nothing from its root).
   void candidate(int root, int c) {
     if (!m_.corner[static_cast<std::size_t>(c)]) return;
     const Root& r = s_.roots[static_cast<std::size_t>(root)];
     if (r.point == c) return;
     touch(c);
+    // A cone's side stays at a vertex for several triangles: judge each (root, corner) once.
+    if (s_.checked_root[static_cast<std::size_t>(c)] == root) return;
+    s_.checked_root[static_cast<std::size_t>(c)] = root;
     const double g = r.g + dist(r.point, c);
     if (!(g < s_.best_g[static_cast<std::size_t>(c)])) return;
+    if (turn_sides(c, r.point) == 0 && !(open_ && m_.pinch[static_cast<std::size_t>(c)])) return;
     s_.best_g[static_cast<std::size_t>(c)] = g;
     s_.best_parent[static_cast<std::size_t>(c)] = root;
     push({g + kShrink * dist(c, pts_.goal()), g, 1, c});
@@ -336,9 +359,10 @@ class Search {
     emit(root, e.tri, e.corner, {tr.v[prev(e.corner)], 1}, {tr.v[next(e.corner)], 1});
   }
 
-  void push_cone(int root, int t, int entry, Dir left, Dir right) {
-    s_.cones.push_back({root, t, entry, left, right});
-    const Root& r = s_.roots[static_cast<std::size_t>(root)];
+  void push_cone(int root, int t, int entry, Dir left, Dir right) { push_cone(Cone{root, t, entry, left, right}); }
+  void push_cone(const Cone& c) {
+    s_.cones.push_back(c);
+    const Root& r = s_.roots[static_cast<std::size_t>(c.root)];
     push({r.g + kShrink * heuristic(s_.cones.back()), r.g, 0, static_cast<int>(s_.cones.size()) - 1});
   }
 
@@ -366,9 +390,9 @@ class Search {
     endpoint(r, c.right, pa, pb, b, rx, ry);
     const double cl = (lx - r.x) * (ty - r.y) - (ly - r.y) * (tx - r.x);
     const double cr = (rx - r.x) * (ty - r.y) - (ry - r.y) * (tx - r.x);
-    if (cl <= 0 && cr >= 0) return std::hypot(tx - r.x, ty - r.y);
-    if (cl > 0) return std::hypot(lx - r.x, ly - r.y) + std::hypot(tx - lx, ty - ly);
-    return std::hypot(rx - r.x, ry - r.y) + std::hypot(tx - rx, ty - ry);
+    if (cl <= 0 && cr >= 0) return norm(tx - r.x, ty - r.y);
+    if (cl > 0) return norm(lx - r.x, ly - r.y) + norm(tx - lx, ty - ly);
+    return norm(rx - r.x, ry - r.y) + norm(tx - rx, ty - ry);
   }
   // Where the ray from r in direction d meets the line through a and b (in doubles).
   void endpoint(const ExactNode& r, Dir d, const ExactNode& a, const ExactNode& b, int end, double& x, double& y) const {
@@ -392,23 +416,47 @@ class Search {
   }
 
   // The cone enters triangle t through edge `entry`: split it at the third vertex o into the
-  // parts that leave through the left edge (a, o) and the right edge (o, b).
-  void expand(const Cone& c) {
-    const Triangle& t = tri(c.tri);
-    const int r = s_.roots[static_cast<std::size_t>(c.root)].point;
-    const int o = t.v[c.entry];
-    const int sl = side(r, c.left, o), sr = side(r, c.right, o);
-    const bool inside = sl <= 0 && sr >= 0;
-    if (inside) candidate(c.root, o);
-    if (is_goal_tri(c.tri) && in_cone(r, c.left, c.right, pts_.goal())) goal_seen(c.root);
-    const int left_edge = prev(c.entry), right_edge = next(c.entry);  // opposite b, opposite a
-    if (t.nb[left_edge] >= 0 && sl <= 0) {
-      if (sr < 0) push_cone(c.root, t.nb[left_edge], t.nb_edge[left_edge], c.left, c.right);
-      else if (sl < 0) push_cone(c.root, t.nb[left_edge], t.nb_edge[left_edge], c.left, {o, 1});
-    }
-    if (t.nb[right_edge] >= 0 && sr >= 0) {
-      if (sl > 0) push_cone(c.root, t.nb[right_edge], t.nb_edge[right_edge], c.left, c.right);
-      else if (sr > 0) push_cone(c.root, t.nb[right_edge], t.nb_edge[right_edge], {o, 1}, c.right);
+  // parts that leave through the left edge (a, o) and the right edge (o, b). A cone that goes
+  // on through one edge only, with nothing to report in t, is followed at once instead of
+  // through the heap (Polyanya's intermediate pruning; its f can only grow, so the order of
+  // expansion does not change which goal entry is popped first).
+  void expand(Cone c) {
+    for (;;) {
+      const Triangle& t = tri(c.tri);
+      const int r = s_.roots[static_cast<std::size_t>(c.root)].point;
+      const int o = t.v[c.entry];
+      const int sl = side(r, c.left, o), sr = side(r, c.right, o);
+      // Corners the path may bend at: where a side of the cone passes a vertex (Polyanya's
+      // interval endpoints), and, with open pinches, a pinch anywhere in the cone.
+      if (sl <= 0 && sr >= 0 && (sl == 0 || sr == 0 || (open_ && m_.pinch[static_cast<std::size_t>(o)]))) candidate(c.root, o);
+      {
+        const int a = t.v[next(c.entry)], b = t.v[prev(c.entry)];
+        if (m_.corner[static_cast<std::size_t>(a)] && on_ray(r, c.left, a)) candidate(c.root, a);
+        if (m_.corner[static_cast<std::size_t>(b)] && on_ray(r, c.right, b)) candidate(c.root, b);
+      }
+      bool stop = false;
+      if (is_goal_tri(c.tri) && in_cone(r, c.left, c.right, pts_.goal())) {
+        goal_seen(c.root);
+        stop = true;
+      }
+      const int left_edge = prev(c.entry), right_edge = next(c.entry);  // opposite b, opposite a
+      Cone out[2];
+      int count = 0;
+      if (t.nb[left_edge] >= 0 && sl <= 0) {
+        if (sr < 0) out[count++] = {c.root, t.nb[left_edge], t.nb_edge[left_edge], c.left, c.right};
+        else if (sl < 0) out[count++] = {c.root, t.nb[left_edge], t.nb_edge[left_edge], c.left, {o, 1}};
+      }
+      if (t.nb[right_edge] >= 0 && sr >= 0) {
+        if (sl > 0) out[count++] = {c.root, t.nb[right_edge], t.nb_edge[right_edge], c.left, c.right};
+        else if (sr > 0) out[count++] = {c.root, t.nb[right_edge], t.nb_edge[right_edge], {o, 1}, c.right};
+      }
+      if (count == 1 && !stop) {
+        c = out[0];
+        ++expanded_;
+        continue;
+      }
+      for (int i = 0; i < count; ++i) push_cone(out[i]);
+      return;
     }
   }
 
@@ -416,6 +464,43 @@ class Search {
   void expand_corner(int c, double g, int parent) {
     const int r = s_.roots[static_cast<std::size_t>(parent)].point;
     const int root = add_root(c, parent, g);
+    regions_.clear();
+    hidden_regions(c, r, &regions_);
+    for (const Pending& p : regions_) emit(root, p.e.tri, p.e.corner, p.left, p.right);
+  }
+
+  // Where a path from root point r bends at corner c, from c's obstacle wedges: 1 to the right
+  // (the wedges all lie right of the line r -> c, so walking clockwise from the straight
+  // continuation meets one before the way back to r), 2 to the left, 0 nowhere (the
+  // continuation runs into a wedge, or wedges on both sides put it in another sector).
+  int turn_sides(int c, int r) const {
+    const BoundaryNode& n = (*m_.nodes)[static_cast<std::size_t>(c)];
+    int sides = 0;
+    for (std::size_t i = 0; i < n.wedges.size(); ++i) {
+      const auto [prev, next] = n.wedges[i];
+      const int turn = n.turns[i];
+      // Does the continuation (direction c - r) point strictly into the wedge?
+      const int ad = -pts_.orient(c, prev, r), db = -pts_.orient(c, r, next);
+      const bool inside = turn > 0 ? (ad > 0 && db > 0) : turn < 0 ? (ad > 0 || db > 0) : ad > 0;
+      if (inside) return 0;
+      int side = pts_.orient(r, c, prev);
+      if (side == 0) side = pts_.orient(r, c, next);
+      if (side == 0) {
+        // A straight wedge along the line: the half-plane left of c -> prev.
+        const bool prev_ahead = exact_compare_xy(pts_[c], pts_[prev]) == exact_compare_xy(pts_[r], pts_[c]);
+        side = prev_ahead ? 1 : -1;
+      }
+      sides |= side > 0 ? 2 : 1;
+    }
+    return sides == 3 ? 0 : sides;
+  }
+
+  // The cones from corner c into what it hides from root point r: from the straight
+  // continuation of r -> c round to the arrival sector's boundary edge, on each side where that
+  // edge comes before the direction back to r (elsewhere a bend at c would not be taut); with
+  // open pinches, every other sector whole. Appends them to `out` (when given); true when there
+  // is at least one.
+  bool hidden_regions(int c, int r, std::vector<Pending>* out) {
     const Dir toward{r, 1}, ahead{r, -1};
     const int first_sector = m_.sector_start[static_cast<std::size_t>(c)];
     const int sectors = m_.sector_start[static_cast<std::size_t>(c) + 1] - first_sector;
@@ -451,50 +536,61 @@ class Search {
         break;
       }
     }
-    if (ahead_at >= 0) {
-      // Clockwise from the continuation (a right turn), then counter-clockwise (a left turn);
-      // each side only when the sector's boundary comes before the way back to the root.
+    bool any = false;
+    const int bends = ahead_at >= 0 ? turn_sides(c, r) : 0;
+    if (bends != 0) {
+      // Clockwise from the continuation (a right turn), or counter-clockwise (a left turn).
       for (const int step : {-1, 1}) {
-        pending_.clear();
-        bool hidden = false;
+        if (!(bends & (step < 0 ? 1 : 2))) continue;
+        const std::size_t mark = out ? out->size() : 0;
+        bool hidden = false, nonempty = false;
         for (int i = ahead_at;; i += step) {
           int x, y;
           ends(i, x, y);
           if (i != ahead_at && contains(c, x, y, toward)) break;  // round to the root: not hidden
           const FanEntry e = m_.fan[static_cast<std::size_t>(i)];
           const Dir cw{x, 1}, ccw{y, 1};
-          if (i != ahead_at) pending_.push_back({e, ccw, cw});
-          else if (step < 0 && side(c, ahead, x) != 0) pending_.push_back({e, ahead, cw});
-          else if (step > 0 && side(c, ahead, y) != 0) pending_.push_back({e, ccw, ahead});
+          Pending p{e, ccw, cw};
+          bool keep = true;
+          if (i == ahead_at) {
+            keep = side(c, ahead, step < 0 ? x : y) != 0;  // the continuation's own triangle, cut at it
+            if (step < 0) p.left = ahead;
+            else p.right = ahead;
+          }
+          if (keep) {
+            nonempty = true;
+            if (out) out->push_back(p);
+          }
           if (i == (step < 0 ? sector_begin(arrival) : sector_end(arrival) - 1)) {
             hidden = true;  // reached the sector's boundary edge
             break;
           }
         }
-        if (!hidden) continue;
-        for (const Pending& p : pending_) emit(root, p.e.tri, p.e.corner, p.left, p.right);
+        if (hidden && nonempty) any = true;
+        else if (out) out->resize(mark);
       }
     }
     if (open_ && sectors >= 2) {
       // Through the pinch into every other sector.
-      for (int s = 0; s < sectors; ++s) {
+      any = true;
+      for (int s = 0; s < sectors && out; ++s) {
         if (s == arrival) continue;
-        for (int i = sector_begin(s); i < sector_end(s); ++i) emit_fan(root, m_.fan[static_cast<std::size_t>(i)]);
+        for (int i = sector_begin(s); i < sector_end(s); ++i) {
+          const FanEntry e = m_.fan[static_cast<std::size_t>(i)];
+          const Triangle& tr = tri(e.tri);
+          out->push_back({e, {tr.v[prev(e.corner)], 1}, {tr.v[next(e.corner)], 1}});
+        }
       }
     }
+    return any;
   }
-
-  struct Pending {
-    FanEntry e;
-    Dir left, right;
-  };
 
   const Mesh& m_;
   const Points& pts_;
   const bool open_;
   Scratch& s_;
   std::vector<int> goal_tris_;
-  std::vector<Pending> pending_;
+  std::vector<Pending> regions_;
   double gx_ = 0, gy_ = 0;
   std::size_t expanded_ = 0, generated_ = 0;
 };
