@@ -17,6 +17,11 @@ target_link_libraries(bench_grid PRIVATE cspace::cspace benchmark::benchmark)
 target_compile_definitions(bench_grid PRIVATE CSPACE_MOVINGAI_DIR="${PROJECT_SOURCE_DIR}/tests/data/movingai")
 cspace_set_warnings(bench_grid)
 
+add_executable(bench_anyangle bench_anyangle.cpp)
+target_link_libraries(bench_anyangle PRIVATE cspace::cspace benchmark::benchmark)
+target_compile_definitions(bench_anyangle PRIVATE CSPACE_MOVINGAI_DIR="${PROJECT_SOURCE_DIR}/tests/data/movingai")
+cspace_set_warnings(bench_anyangle)
+
 add_executable(bench_validate bench_validate.cpp)
 target_link_libraries(bench_validate PRIVATE cspace::cspace benchmark::benchmark)
 cspace_set_warnings(bench_validate)

@@ -71,17 +71,42 @@ cspace_app_test(visgraph.help --exit 0 --stdout "Usage" --stdout "--method" -- $
 cspace_app_test(visgraph.env1 --exit 0 --stdout "length: 11.683238505927559" --stdout "path: (1, 1) (4, 3) (6, 7) (9, 9)"
   -- ${VISGRAPH} ${DATA}/env1.scene)
 cspace_app_test(visgraph.env1_reduced_dijkstra --exit 0 --stdout "length: 11.683238505927559" --stdout "graph: reduced"
-  -- ${VISGRAPH} ${DATA}/env1.scene --method reduced --search dijkstra)
+  -- ${VISGRAPH} ${DATA}/env1.scene --engine graph --method reduced --search dijkstra)
 cspace_app_test(visgraph.env1_naive --exit 0 --stdout "length: 11.683238505927559" --stdout "12 vertices, 40 edges"
+  -- ${VISGRAPH} ${DATA}/env1.scene --engine graph --method naive)
+cspace_app_test(visgraph.env1_mesh --exit 0 --stdout "length: 11.683238505927559" --stdout "mesh: 12 vertices, 14 triangles, pinches open"
+  --stdout "search: polyanya" -- ${VISGRAPH} ${DATA}/env1.scene)
+cspace_app_test(visgraph.graph_options_need_the_graph --exit 2 --empty-stdout --stderr "give --engine graph"
   -- ${VISGRAPH} ${DATA}/env1.scene --method naive)
+# Pinches: two squares meeting at a corner; straight through the corner, or round a square.
+cspace_app_test(visgraph.pinches_open --exit 0 --stdout "length: 1.4142135623730951"
+  -- ${VISGRAPH} ${CMAKE_CURRENT_SOURCE_DIR}/../data/pinch.scene)
+cspace_app_test(visgraph.pinches_closed --exit 0 --stdout "length: 3.414213562373095" --stdout "pinches closed"
+  -- ${VISGRAPH} ${CMAKE_CURRENT_SOURCE_DIR}/../data/pinch.scene --pinches closed)
+cspace_app_test(visgraph.pinches_closed_graph --exit 0 --stdout "length: 3.414213562373095" --stdout "pinches closed"
+  -- ${VISGRAPH} ${CMAKE_CURRENT_SOURCE_DIR}/../data/pinch.scene --pinches closed --engine graph)
+# Many queries on one build: a line per query, a summary on stderr, JSON in input order.
+cspace_app_test(visgraph.queries --exit 0 --stdout "11.683238505927559 " --stdout "none "
+  --stderr "visgraph: 4 queries, median" --stderr "memory"
+  -- ${VISGRAPH} ${DATA}/env1.scene --queries ${CMAKE_CURRENT_SOURCE_DIR}/../data/env1.queries)
+cspace_app_test(visgraph.queries_graph --exit 0 --stdout "11.683238505927559 " --stderr "graph: sweep"
+  -- ${VISGRAPH} ${DATA}/env1.scene --engine graph --queries ${CMAKE_CURRENT_SOURCE_DIR}/../data/env1.queries)
+cspace_app_test(visgraph.queries_bad_line --exit 1 --empty-stdout --stderr "bad.queries:3:5: error: expected four numbers 'sx sy gx gy', got 3"
+  -- ${VISGRAPH} ${DATA}/env1.scene --queries ${CMAKE_CURRENT_SOURCE_DIR}/../data/queries/bad.queries)
+cspace_app_test(visgraph.queries_not_a_number --exit 1 --empty-stdout --stderr "not-a-number.queries:2:3: error:"
+  -- ${VISGRAPH} ${DATA}/env1.scene --queries ${CMAKE_CURRENT_SOURCE_DIR}/../data/queries/not-a-number.queries)
+cspace_app_test(visgraph.queries_and_start --exit 2 --empty-stdout --stderr "drop --start and --goal"
+  -- ${VISGRAPH} ${DATA}/env1.scene --queries ${CMAKE_CURRENT_SOURCE_DIR}/../data/env1.queries --start 1 1)
 cspace_app_test(visgraph.box_robot --exit 0 --stdout "C-space mode at 0 degrees" --stdout "(4.5, 2.75)" --xml box.svg
   -- ${VISGRAPH} ${DATA}/env1.scene --robot ${DATA}/robots/box.scene --svg box.svg --show-graph)
 cspace_app_test(visgraph.poly --exit 0 --stdout "path: (0.5, 11) (2.5, 8) (4, 4) (11, 0.5)"
   -- ${VISGRAPH} ${DATA}/l-room.poly --start 0.5 11 --goal 11 0.5)
 cspace_app_test(visgraph.wkt --exit 0 --stdout "length: 11.683238505927559"
   -- ${VISGRAPH} ${DATA}/obstacles.wkt --start 1 1 --goal 9 9)
-cspace_app_test(visgraph.one_thread --exit 0 --stdout "length: 11.683238505927559" -- ${VISGRAPH} ${DATA}/env1.scene --threads 1)
+cspace_app_test(visgraph.one_thread --exit 0 --stdout "length: 11.683238505927559" -- ${VISGRAPH} ${DATA}/env1.scene --engine graph --threads 1)
 cspace_app_test(visgraph.json --exit 0 --stdout "\"status\": \"found\"" --stdout "\"astar\":"
+  -- ${VISGRAPH} ${DATA}/env2.scene --engine graph --json)
+cspace_app_test(visgraph.json_mesh --exit 0 --stdout "\"status\": \"found\"" --stdout "\"triangles\":" --stdout "\"expanded\":"
   -- ${VISGRAPH} ${DATA}/env2.scene --json)
 cspace_app_test(visgraph.start_in_obstacle --exit 1 --empty-stdout --absent out.svg
   --stderr "start (3.5, 4) is inside obstacle 'A'"
@@ -223,6 +248,9 @@ endfunction()
 cspace_json_test(visgraph visgraph ${VISGRAPH} ${DATA}/env1.scene --json)
 cspace_json_test(visgraph_robot visgraph ${VISGRAPH} ${DATA}/narrow-gap.scene --json)
 cspace_json_test(visgraph_no_path visgraph ${VISGRAPH} ${CMAKE_CURRENT_SOURCE_DIR}/../data/ring.scene --json)
+cspace_json_test(visgraph_graph visgraph ${VISGRAPH} ${DATA}/env1.scene --engine graph --json)
+cspace_json_test(visgraph_queries visgraph ${VISGRAPH} ${DATA}/env1.scene --queries ${CMAKE_CURRENT_SOURCE_DIR}/../data/env1.queries --json)
+cspace_json_test(visgraph_queries_graph visgraph ${VISGRAPH} ${DATA}/env1.scene --engine graph --queries ${CMAKE_CURRENT_SOURCE_DIR}/../data/env1.queries --json)
 cspace_json_test(overlap cspace-overlap ${OVERLAP} ${DATA}/passages.scene --thetas 4 --json)
 cspace_json_test(bug cspace-bug ${BUG} ${DATA}/bug-u.scene --json)
 cspace_json_test(bug_no_path cspace-bug ${BUG} ${CMAKE_CURRENT_SOURCE_DIR}/../data/ring.scene --algorithm bug1 --json)
@@ -321,7 +349,8 @@ cspace_app_test(settings.scene_drops_nothing --exit 0 --stdout "rect A 3 3 1 4" 
 # are the nearest doubles of the exact sums (Python's decimal at 60 digits: 2√13 + 2√5 for env1).
 cspace_app_test(exact.hit_point --exit 0 --stdout "H1 (3, 0.48125)  L1 (4, 0.54375)" --stdout "D = 9.61873172512884,"
   -- ${BUG} ${TDATA}/hit-on-x3.scene)
-cspace_app_test(exact.times_in_ms --exit 0 --stdout " ms (visibility " -- ${VISGRAPH} ${DATA}/env1.scene)
+cspace_app_test(exact.times_in_ms --exit 0 --stdout " ms (visibility " -- ${VISGRAPH} ${DATA}/env1.scene --engine graph)
+cspace_app_test(exact.times_in_ms_mesh --exit 0 --stdout " ms (triangulation " -- ${VISGRAPH} ${DATA}/env1.scene)
 
 # Smaller: the .scen's map not beside it, plurals, compare's --svg before the subcommand, a
 # failure reason said once.

@@ -46,7 +46,8 @@ scene_apps() {
   same "$variant" "$original" cspace-convert -- --to wkt
   same "$variant" "$original" cspace-overlap -- --robot-rect 1 1
   same "$variant" "$original" visgraph --
-  same "$variant" "$original" visgraph -- --robot-rect 0.5 0.5 --method reduced
+  same "$variant" "$original" visgraph -- --robot-rect 0.5 0.5 --engine graph --method reduced
+  same "$variant" "$original" visgraph -- --robot-rect 0.5 0.5 --pinches closed
   same "$variant" "$original" cspace-bug --
   same "$variant" "$original" cspace-bug compare --
   same "$variant" "$original" cspace-grid plan -- --cell 0.5 --start 1 1 --goal 18 18

@@ -121,7 +121,7 @@ got=$(plan star.scene --cell 10)
 # visgraph on 10,000 vertices: around the circle of radius r from distance d on opposite sides,
 # 2 sqrt(d² - r²) + r (π - 2 acos(r / d)).
 awk -v n=10000 -f "$star_awk" >star10k.scene
-vis=$("$bin/visgraph" star10k.scene --start -1050 -1050 --goal 1050 1050 --method reduced) || fail "visgraph star10k.scene"
+vis=$("$bin/visgraph" star10k.scene --start -1050 -1050 --goal 1050 1050 --engine graph --method reduced) || fail "visgraph star10k.scene"
 got=$(echo "$vis" | sed -n 's/^length: //p')
 awk -v got="$got" 'BEGIN {
   r = 1000; d = 1050 * sqrt(2); pi = atan2(0, -1)

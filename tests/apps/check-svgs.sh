@@ -33,10 +33,13 @@ run "$bin/cspace-overlap" "$data/narrow-gap.scene" --robot-rect 0.2 0.2 --svg ov
 has overlap-rect.svg "robot &apos;rect&apos; at start and goal" "C-obstacle Q = A + (-R)" "at 0 degrees</title>"
 if grep -qF "robot &apos;box&apos;" overlap-rect.svg; then complain "overlap-rect.svg draws the scene's robot, not --robot-rect"; fi
 
-run "$bin/visgraph" "$data/env1.scene" --robot "$data/robots/box.scene" --show-graph --svg visgraph.svg
+run "$bin/visgraph" "$data/env1.scene" --robot "$data/robots/box.scene" --engine graph --show-graph --svg visgraph.svg
 has visgraph.svg "<title>visgraph: $data/env1.scene, robot box (--robot $data/robots/box.scene) at 0 degrees, sweep graph, A*</title>" \
   ">free-space boundary (C-obstacles) of the reference point</text>" ">visibility graph edges (" \
   ">shortest path, length 12.436010149895708</text>" ">robot box along the path (at the goal: darker)</text>"
+run "$bin/visgraph" "$tdata/pinch.scene" --pinches closed --show-graph --svg visgraph-mesh.svg
+has visgraph-mesh.svg "<title>visgraph: $tdata/pinch.scene, point robot, navigation mesh (Polyanya), pinches closed</title>" \
+  ">navigation mesh (" ">shortest path, length 3.414213562373095</text>"
 run "$bin/visgraph" "$tdata/ring.scene" --svg visgraph-none.svg
 has visgraph-none.svg ">no path: start and goal are in different components of the free region</text>" ">start</text>"
 
@@ -61,7 +64,7 @@ cp bench/time.svg bench-time.svg && cp bench/states.svg bench-states.svg && cp b
   cp bench/solved.svg bench-solved.svg
 
 for f in *.svg; do xmllint --noout "$f" || complain "$f is not well-formed"; done
-"$python" "$(dirname "$0")/check-render.py" render convert.svg overlap4.svg visgraph.svg bug.svg compare.svg grid.svg \
+"$python" "$(dirname "$0")/check-render.py" render convert.svg overlap4.svg visgraph.svg visgraph-mesh.svg bug.svg compare.svg grid.svg \
   bench-time.svg bench-states.svg bench-length.svg bench-solved.svg ||
   complain "a browser draws an SVG differently from rsvg-convert"
 [ "$fail" -eq 0 ] && echo "all SVG checks passed"
