@@ -51,15 +51,15 @@ World movingai(const std::string& name) {
   return w;
 }
 
-// A 1024 x 1024 map of random blocked rectangles (2 to 13 cells a side, about 22 % of the map
+// A 1024 x 1024 map of 9,000 random blocked rectangles (2 to 7 cells a side, about 17 % of the map
 // blocked) with sealed pockets: free cells walled in by a ring of blocked cells. Queries: 1,000
 // pairs of random free cells (`sealed` = false) or from a random free cell into a pocket.
 GridMap generated_grid() {
   constexpr int kSide = 1024;
   GridMap grid(kSide, kSide);
   std::mt19937_64 rng(2017);
-  std::uniform_int_distribution<int> at(0, kSide - 1), size(2, 13);
-  for (int i = 0; i < 2600; ++i) {
+  std::uniform_int_distribution<int> at(0, kSide - 1), size(2, 7);
+  for (int i = 0; i < 9000; ++i) {
     const int x0 = at(rng), y0 = at(rng), w = size(rng), h = size(rng);
     for (int y = y0; y < std::min(kSide, y0 + h); ++y) {
       for (int x = x0; x < std::min(kSide, x0 + w); ++x) grid.set_blocked(x, y, true);

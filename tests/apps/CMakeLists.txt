@@ -80,11 +80,11 @@ cspace_app_test(visgraph.graph_options_need_the_graph --exit 2 --empty-stdout --
   -- ${VISGRAPH} ${DATA}/env1.scene --method naive)
 # Pinches: two squares meeting at a corner; straight through the corner, or round a square.
 cspace_app_test(visgraph.pinches_open --exit 0 --stdout "length: 1.4142135623730951"
-  -- ${VISGRAPH} ${CMAKE_CURRENT_SOURCE_DIR}/../data/pinch.scene)
+  -- ${VISGRAPH} ${DATA}/pinch.scene)
 cspace_app_test(visgraph.pinches_closed --exit 0 --stdout "length: 3.414213562373095" --stdout "pinches closed"
-  -- ${VISGRAPH} ${CMAKE_CURRENT_SOURCE_DIR}/../data/pinch.scene --pinches closed)
+  -- ${VISGRAPH} ${DATA}/pinch.scene --pinches closed)
 cspace_app_test(visgraph.pinches_closed_graph --exit 0 --stdout "length: 3.414213562373095" --stdout "pinches closed"
-  -- ${VISGRAPH} ${CMAKE_CURRENT_SOURCE_DIR}/../data/pinch.scene --pinches closed --engine graph)
+  -- ${VISGRAPH} ${DATA}/pinch.scene --pinches closed --engine graph)
 # Many queries on one build: a line per query, a summary on stderr, JSON in input order.
 cspace_app_test(visgraph.queries --exit 0 --stdout "11.683238505927559 " --stdout "none "
   --stderr "visgraph: 4 queries, median" --stderr "memory"

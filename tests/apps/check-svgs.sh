@@ -37,8 +37,8 @@ run "$bin/visgraph" "$data/env1.scene" --robot "$data/robots/box.scene" --engine
 has visgraph.svg "<title>visgraph: $data/env1.scene, robot box (--robot $data/robots/box.scene) at 0 degrees, sweep graph, A*</title>" \
   ">free-space boundary (C-obstacles) of the reference point</text>" ">visibility graph edges (" \
   ">shortest path, length 12.436010149895708</text>" ">robot box along the path (at the goal: darker)</text>"
-run "$bin/visgraph" "$tdata/pinch.scene" --pinches closed --show-graph --svg visgraph-mesh.svg
-has visgraph-mesh.svg "<title>visgraph: $tdata/pinch.scene, point robot, navigation mesh (Polyanya), pinches closed</title>" \
+run "$bin/visgraph" "$data/pinch.scene" --pinches closed --show-graph --svg visgraph-mesh.svg
+has visgraph-mesh.svg "<title>visgraph: $data/pinch.scene, point robot, navigation mesh (Polyanya), pinches closed</title>" \
   ">navigation mesh (" ">shortest path, length 3.414213562373095</text>"
 run "$bin/visgraph" "$tdata/ring.scene" --svg visgraph-none.svg
 has visgraph-none.svg ">no path: start and goal are in different components of the free region</text>" ">start</text>"
