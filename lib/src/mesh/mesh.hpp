@@ -40,11 +40,15 @@ struct Mesh {
   std::vector<char> corner;       // per vertex: a path may bend here (a convex corner, or a pinch)
   std::vector<char> halves;       // per vertex: small_halves() of its coordinates
   std::vector<char> pinch;        // per vertex: two or more sectors
+  std::vector<int> component;      // per triangle: its connected part of the free region (set by label_components)
   int used_vertices = 0;           // vertices with triangles (straight boundary nodes are left out)
   int vertices() const { return static_cast<int>(fan_start.size()) - 1; }
   /// Builds the fans, sectors and corner flags from `tris` (counter-clockwise runs; throws
   /// InternalError when a vertex has no boundary edge).
   void finish();
+  /// Labels the triangles' connected parts: across shared edges, and with open pinches also
+  /// through pinch vertices (from one sector into another).
+  void label_components(bool open_pinches);
 };
 
 inline bool n_is_integer(double v) { return std::floor(v) == v; }
@@ -105,6 +109,10 @@ struct Place {
 /// The closed triangle t's relation to point p: the place, or kind face with tri -1 when p is
 /// outside it.
 Place place_in(const Mesh& mesh, const Points& points, int t, int p);
+
+/// The connected parts a query point can start in or reach: its triangle's, or at a vertex
+/// every sector's (a start or goal at a pinch may use any of them).
+std::vector<int> components_at(const Mesh& mesh, const Place& place);
 
 /// What one search found.
 struct Found {

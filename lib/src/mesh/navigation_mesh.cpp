@@ -226,6 +226,7 @@ NavigationMesh::NavigationMesh(const Scene& scene, const NavigationMeshOptions& 
     }
   }
   m.mesh.finish();
+  m.mesh.label_components(m.pinches == Pinches::open);
   m.mesh_seconds = seconds_since(t1);
   m.build_seconds = seconds_since(t0);
 }
@@ -279,7 +280,10 @@ ShortestPath NavigationMesh::shortest_path(const ExactPoint2& start, const Exact
     return result;
   }
   const auto t1 = Clock::now();
-  const mesh::Found found = mesh::search(m.mesh, points, from, to, m.pinches == Pinches::open);
+  // Different connected parts: no path, without a search (which would sweep the whole part).
+  const std::vector<int> here = mesh::components_at(m.mesh, from), there = mesh::components_at(m.mesh, to);
+  const bool connected = std::any_of(here.begin(), here.end(), [&](int c) { return std::find(there.begin(), there.end(), c) != there.end(); });
+  const mesh::Found found = connected ? mesh::search(m.mesh, points, from, to, m.pinches == Pinches::open) : mesh::Found{};
   result.search_seconds = seconds_since(t1);
   result.settled = found.expanded;
   result.query_edges = found.generated;

@@ -114,6 +114,45 @@ void Mesh::finish() {
   sector_start[static_cast<std::size_t>(n)] = static_cast<int>(sector_first.size());
 }
 
+void Mesh::label_components(bool open_pinches) {
+  component.assign(tris.size(), -1);
+  std::vector<int> stack;
+  int count = 0;
+  for (int seed = 0; seed < static_cast<int>(tris.size()); ++seed) {
+    if (component[static_cast<std::size_t>(seed)] >= 0) continue;
+    component[static_cast<std::size_t>(seed)] = count;
+    stack.push_back(seed);
+    while (!stack.empty()) {
+      const int t = stack.back();
+      stack.pop_back();
+      auto reach = [&](int u) {
+        if (u < 0 || component[static_cast<std::size_t>(u)] >= 0) return;
+        component[static_cast<std::size_t>(u)] = count;
+        stack.push_back(u);
+      };
+      for (int k = 0; k < 3; ++k) reach(tris[static_cast<std::size_t>(t)].nb[k]);
+      if (!open_pinches) continue;
+      for (int v : tris[static_cast<std::size_t>(t)].v) {
+        if (!pinch[static_cast<std::size_t>(v)]) continue;
+        for (int i = fan_start[static_cast<std::size_t>(v)]; i < fan_start[static_cast<std::size_t>(v) + 1]; ++i) reach(fan[static_cast<std::size_t>(i)].tri);
+      }
+    }
+    ++count;
+  }
+}
+
+std::vector<int> components_at(const Mesh& mesh, const Place& place) {
+  std::vector<int> out;
+  if (place.kind == Place::Kind::vertex) {
+    for (int i = mesh.fan_start[static_cast<std::size_t>(place.vertex)]; i < mesh.fan_start[static_cast<std::size_t>(place.vertex) + 1]; ++i) {
+      out.push_back(mesh.component[static_cast<std::size_t>(mesh.fan[static_cast<std::size_t>(i)].tri)]);
+    }
+  } else {
+    out.push_back(mesh.component[static_cast<std::size_t>(place.tri)]);
+  }
+  return out;
+}
+
 Place place_in(const Mesh& mesh, const Points& points, int t, int p) {
   const Triangle& tri = mesh.tris[static_cast<std::size_t>(t)];
   int side[3];
