@@ -226,4 +226,16 @@ BENCHMARK(BM_Queries)->ArgsProduct({{0, 1, 2, 5}, {0}, {1}})->Unit(benchmark::kM
 
 }  // namespace
 
-BENCHMARK_MAIN();
+// With CSPACE_BENCH_WRITE_MAP=FILE, also writes the generated map as a MovingAI .map (for
+// `cspace-convert FILE -o FILE.poly` and `visgraph FILE.poly --queries ...`, which report the
+// peak resident memory).
+int main(int argc, char** argv) {
+  if (const char* path = std::getenv("CSPACE_BENCH_WRITE_MAP")) {
+    std::ofstream(path) << generated_grid().to_movingai();
+  }
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
