@@ -31,6 +31,13 @@ cspace_app_test(convert.unwritable_output --exit 1 --empty-stdout
   -- ${CONVERT} ${DATA}/env1.scene -o /nonexistent-dir/out.scene)
 cspace_app_test(convert.scene_to_poly --exit 0 --exists env2.poly --empty-stdout
   -- ${CONVERT} ${DATA}/env2.scene -o env2.poly)
+# A MovingAI grid as an exact polygon map: bounds and merged rectangles; a bad map writes nothing.
+cspace_app_test(convert.map_to_poly --exit 0 --exists arena.poly --empty-stdout
+  -- ${CONVERT} ${CMAKE_CURRENT_SOURCE_DIR}/../data/movingai/arena.map -o arena.poly)
+cspace_app_test(convert.map_to_scene_stdout --exit 0 --stdout "bounds 0 0 49 49" --stdout "rect O1 "
+  -- ${CONVERT} ${CMAKE_CURRENT_SOURCE_DIR}/../data/movingai/arena.map)
+cspace_app_test(convert.map_from_option --exit 0 --stdout "bounds 0 0 49 49"
+  -- ${CONVERT} ${CMAKE_CURRENT_SOURCE_DIR}/../data/hard/arena-bom-crlf.map --from map)
 cspace_app_test(convert.to_wkt_stdout --exit 0 --stdout "POLYGON ((3 3, 4 3, 4 7, 3 7, 3 3))"
   -- ${CONVERT} ${DATA}/env1.scene --to wkt)
 cspace_app_test(convert.svg_only --exit 0 --empty-stdout --xml env1.svg

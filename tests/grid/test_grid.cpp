@@ -321,3 +321,35 @@ TEST(Scenarios, BadScenarioFiles) {
 
 }  // namespace
 }  // namespace cspace
+
+namespace cspace {
+namespace {
+
+TEST(PolygonMap, RectanglesCoverExactlyTheBlockedCells) {
+  std::mt19937_64 rng(23);
+  std::bernoulli_distribution blocked(0.4);
+  GridMap grid(13, 9);
+  for (int y = 0; y < grid.height(); ++y) {
+    for (int x = 0; x < grid.width(); ++x) grid.set_blocked(x, y, blocked(rng));
+  }
+  const Scene s = polygon_map(grid);
+  ASSERT_TRUE(s.bounds);
+  EXPECT_EQ(s.bounds->max.x, Decimal(13));
+  EXPECT_EQ(s.bounds->max.y, Decimal(9));
+  // Every cell centre is inside an obstacle exactly when the cell is blocked, and the
+  // rectangles' areas add up to the blocked cells (no cell twice).
+  Decimal area(0);
+  for (const Obstacle& o : s.obstacles) area = area + twice_signed_area(o.shape.outer);
+  int count = 0;
+  for (int y = 0; y < grid.height(); ++y) {
+    for (int x = 0; x < grid.width(); ++x) {
+      const PlacementProblem p = check_placement(s, cell_centre(grid, {x, y}));
+      EXPECT_EQ(p == PlacementProblem::inside_obstacle, !grid.free(x, y)) << x << " " << y;
+      count += !grid.free(x, y);
+    }
+  }
+  EXPECT_TRUE(area == Decimal(2 * count) || area == Decimal(-2 * count)) << area.to_string();
+}
+
+}  // namespace
+}  // namespace cspace
