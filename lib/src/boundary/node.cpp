@@ -132,6 +132,10 @@ int exact_orientation(const ExactNode& a, const ExactNode& b, const ExactNode& c
 }
 
 int exact_compare_xy(const ExactNode& a, const ExactNode& b) {
+  if (a.doubles_exact && b.doubles_exact) {
+    if (a.x != b.x) return a.x < b.x ? -1 : 1;
+    return a.y < b.y ? -1 : (a.y > b.y ? 1 : 0);
+  }
   const int cx = cmp(a.qx, b.qx);
   if (cx != 0) return cx < 0 ? -1 : 1;
   const int cy = cmp(a.qy, b.qy);

@@ -39,6 +39,7 @@ struct Mesh {
   std::vector<int> sector_first;  // fan index where each sector begins (it ends where the next does)
   std::vector<char> corner;       // per vertex: a path may bend here (a convex corner, or a pinch)
   std::vector<char> halves;       // per vertex: small_halves() of its coordinates
+  bool all_halves = false;        // every vertex has small_halves() coordinates
   std::vector<char> pinch;        // per vertex: two or more sectors
   std::vector<int> component;      // per triangle: its connected part of the free region (set by label_components)
   int used_vertices = 0;           // vertices with triangles (straight boundary nodes are left out)
@@ -70,13 +71,14 @@ class Points {
  public:
   Points(const Mesh& mesh, const ExactNode& start, const ExactNode& goal)
       : nodes_(mesh.nodes->data()), halves_(mesh.halves.data()), n_(mesh.vertices()), start_(start), goal_(goal),
-        start_halves_(small_halves(start)), goal_halves_(small_halves(goal)) {}
+        start_halves_(small_halves(start)), goal_halves_(small_halves(goal)),
+        all_halves_(mesh.all_halves && start_halves_ && goal_halves_) {}
   const ExactNode& operator[](int i) const { return i < n_ ? nodes_[i] : (i == n_ ? start_ : goal_); }
   int start() const { return n_; }
   int goal() const { return n_ + 1; }
   /// Sign of the turn a -> b -> c: +1 left, -1 right, 0 collinear (exact).
   [[gnu::always_inline]] int orient(int a, int b, int c) const {
-    if (halves(a) && halves(b) && halves(c)) {
+    if (all_halves_ || (halves(a) && halves(b) && halves(c))) {
       // Exact as computed (see small_halves()).
       const ExactNode& p = (*this)[a];
       const ExactNode& q = (*this)[b];
@@ -96,6 +98,7 @@ class Points {
   const ExactNode& start_;
   const ExactNode& goal_;
   bool start_halves_, goal_halves_;
+  bool all_halves_;  // every point has small_halves() coordinates: no per-point check
 };
 
 /// Where a query point lies in the mesh: in a triangle, inside one of its edges, or at a vertex.

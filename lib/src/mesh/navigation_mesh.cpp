@@ -17,7 +17,10 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <cstdint>
+#include <optional>
+#include <string>
 #include <tuple>
 #include <limits>
 #include <utility>
@@ -160,6 +163,84 @@ class Cdt final : public Locator {
   }
 };
 
+// The decimal as a double when it is one exactly (at most 2^53 in units of its last binary
+// digit, and not tiny), without GMP; nothing otherwise.
+std::optional<double> exact_double(const Decimal& d) {
+  if (d.sign() == 0) return 0.0;
+  const std::string& digits = d.digits();
+  if (digits.size() > 17) return std::nullopt;
+  std::uint64_t m = 0;
+  for (char c : digits) m = m * 10 + static_cast<std::uint64_t>(c - '0');
+  constexpr std::uint64_t kLimit = std::uint64_t{1} << 53;
+  const int e = d.exponent();
+  double v;
+  if (e >= 0) {
+    if (e > 15) return std::nullopt;
+    for (int i = 0; i < e; ++i) {
+      if (m > kLimit) return std::nullopt;
+      m *= 10;
+    }
+    if (m >= kLimit) return std::nullopt;
+    v = static_cast<double>(m);
+  } else {
+    // m / 10^k = (m / 5^k) / 2^k: a double exactly when 5^k divides m.
+    const int k = -e;
+    if (k > 22) return std::nullopt;
+    std::uint64_t five = 1;
+    for (int i = 0; i < k; ++i) five *= 5;
+    if (m % five != 0) return std::nullopt;
+    m /= five;
+    if (m >= kLimit) return std::nullopt;
+    v = std::ldexp(static_cast<double>(m), -k);
+  }
+  if (v < 1e-100) return std::nullopt;
+  return d.sign() < 0 ? -v : v;
+}
+
+// The exact node of a query point. Points whose coordinates are doubles exactly (cell centres,
+// integers) skip GMP's decimal parsing, and, in a mesh whose vertices are all doubles (where no
+// orientation needs the integer form), the common denominator.
+detail::ExactNode query_node(const ExactPoint2& p, bool doubles_mesh) {
+  const std::optional<double> x = exact_double(p.x), y = exact_double(p.y);
+  if (!x || !y) return detail::make_node(detail::to_mpq(p.x), detail::to_mpq(p.y));
+  if (!doubles_mesh) return detail::make_node(mpq_class(*x), mpq_class(*y));
+  // qx and qy are left at 0: with every point a double exactly, the predicates read only the
+  // doubles, and the exact length (when it needs rationals) takes them from the doubles.
+  detail::ExactNode n;
+  n.x = *x;
+  n.y = *y;
+  n.err = 0.0;
+  n.doubles_exact = true;
+  return n;
+}
+
+// The double nearest Σ √s for squares s that are doubles exactly, from a double-double sum
+// (each root as h + (s - h²) / 2h with the residual exact by fma), when its error bound settles
+// the rounding; nothing when it does not (a sum within 2^-100 of a rounding boundary: the caller
+// then takes the exact route).
+std::optional<double> nearest_root_sum_dd(const std::vector<double>& squares) {
+  double hi = 0, lo = 0;
+  for (const double s : squares) {
+    if (s == 0) continue;
+    const double h = std::sqrt(s);
+    const double l = std::fma(-h, h, s) / (2 * h);
+    const double t = hi + h;
+    const double bv = t - hi;
+    const double e = (hi - (t - bv)) + (h - bv);  // hi + h = t + e exactly
+    hi = t;
+    lo += e + l;
+  }
+  const double sum = hi + lo;
+  const double bv = sum - hi;
+  const double err = (hi - (sum - bv)) + (lo - bv);  // hi + lo = sum + err exactly
+  const double n = static_cast<double>(squares.size()) + 2;
+  const double bound = n * n * 0x1p-100 * sum;
+  const double up = (std::nextafter(sum, HUGE_VAL) - sum) / 2;
+  const double down = (sum - std::nextafter(sum, -HUGE_VAL)) / 2;
+  if (err + bound < up && err - bound > -down) return sum;
+  return std::nullopt;
+}
+
 }  // namespace
 
 struct NavigationMesh::Impl {
@@ -167,6 +248,7 @@ struct NavigationMesh::Impl {
   Pinches pinches = Pinches::open;
   mesh::Mesh mesh;
   std::unique_ptr<Locator> locator;
+  bool doubles = false;  // every vertex's coordinates are doubles exactly
   double build_seconds = 0, mesh_seconds = 0;
 
   // The exact place of point id `p` of `points` in the mesh, or kind face with tri -1 when it
@@ -211,6 +293,7 @@ NavigationMesh::NavigationMesh(const Scene& scene, const NavigationMeshOptions& 
     // Coordinates that are doubles exactly are triangulated with CGAL's filtered double kernel
     // (its predicates are exact); others with the exact-construction kernel.
     const bool doubles = std::all_of(nodes.begin(), nodes.end(), [](const detail::BoundaryNode& n) { return n.doubles_exact; });
+    m.doubles = doubles;
     if (doubles) {
       using K = CGAL::Exact_predicates_inexact_constructions_kernel;
       std::vector<K::Point_2> points;
@@ -260,8 +343,8 @@ ShortestPath NavigationMesh::shortest_path(const ExactPoint2& start, const Exact
   const Impl& m = *impl_;
   ShortestPath result;
   const auto t0 = Clock::now();
-  const detail::ExactNode s = detail::make_node(detail::to_mpq(start.x), detail::to_mpq(start.y));
-  const detail::ExactNode t = detail::make_node(detail::to_mpq(goal.x), detail::to_mpq(goal.y));
+  const detail::ExactNode s = query_node(start, m.doubles);
+  const detail::ExactNode t = query_node(goal, m.doubles);
   const mesh::Points points(m.mesh, s, t);
   const mesh::Place from = m.mesh.tris.empty() ? mesh::Place{} : m.place(points, points.start());
   const mesh::Place to = m.mesh.tris.empty() ? mesh::Place{} : m.place(points, points.goal());
@@ -294,21 +377,48 @@ ShortestPath NavigationMesh::shortest_path(const ExactPoint2& start, const Exact
     return result;
   }
   result.status = PathStatus::found;
-  // The reported length is the nearest double of the exact sum, as the visibility graph's.
-  std::vector<detail::RootTerm> lengths;
+  // The reported length is the nearest double of the exact sum, as the visibility graph's: from
+  // doubles when every segment's squared length is a double exactly (small half-integer
+  // coordinates, so differences and squares are exact) and the double-double sum decides the
+  // rounding, else from the exact rationals (MPFR).
+  // A start or goal at a corner is listed once.
+  auto same = [](const detail::ExactNode& a, const detail::ExactNode& b) {
+    return a.doubles_exact && b.doubles_exact ? a.x == b.x && a.y == b.y : a.qx == b.qx && a.qy == b.qy;
+  };
   const detail::ExactNode* previous = nullptr;
+  bool halves = true;
+  std::vector<double> squares;
   for (int id : found.points) {
-    const detail::ExactNode& here = points[id];
-    if (previous && here.qx == previous->qx && here.qy == previous->qy) continue;
-    result.points.emplace_back(here.x, here.y);
-    if (previous) {
-      const mpq_class dx = here.qx - previous->qx, dy = here.qy - previous->qy;
-      lengths.push_back({1, dx * dx + dy * dy});
+    const detail::ExactNode& at = points[id];
+    if (previous && same(at, *previous)) continue;
+    result.points.emplace_back(at.x, at.y);
+    halves = halves && mesh::small_halves(at);
+    if (previous && halves) {
+      const double dx = at.x - previous->x, dy = at.y - previous->y;
+      squares.push_back(dx * dx + dy * dy);
     }
-    previous = &here;
+    previous = &at;
   }
   if (result.points.size() == 1) result.points.push_back(result.points.front());
-  result.length = detail::nearest_root_sum(lengths);
+  const std::optional<double> fast = halves ? nearest_root_sum_dd(squares) : std::nullopt;
+  if (fast) {
+    result.length = *fast;
+  } else {
+    std::vector<detail::RootTerm> lengths;
+    const detail::ExactNode* last = nullptr;
+    auto qx = [](const detail::ExactNode& n) { return n.doubles_exact ? mpq_class(n.x) : n.qx; };
+    auto qy = [](const detail::ExactNode& n) { return n.doubles_exact ? mpq_class(n.y) : n.qy; };
+    for (int id : found.points) {
+      const detail::ExactNode& at = points[id];
+      if (last && same(at, *last)) continue;
+      if (last) {
+        const mpq_class dx = qx(at) - qx(*last), dy = qy(at) - qy(*last);
+        lengths.push_back({1, dx * dx + dy * dy});
+      }
+      last = &at;
+    }
+    result.length = detail::nearest_root_sum(lengths);
+  }
   return result;
 }
 

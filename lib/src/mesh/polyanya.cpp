@@ -83,6 +83,7 @@ void Mesh::finish() {
   pinch.assign(static_cast<std::size_t>(n), 0);
   halves.assign(static_cast<std::size_t>(n), 0);
   for (int v = 0; v < n; ++v) halves[static_cast<std::size_t>(v)] = small_halves((*nodes)[static_cast<std::size_t>(v)]);
+  all_halves = std::all_of(halves.begin(), halves.end(), [](char h) { return h != 0; });
   for (int v = 0; v < n; ++v) {
     int out = fan_start[static_cast<std::size_t>(v)];
     const int end = fan_start[static_cast<std::size_t>(v) + 1];
@@ -107,9 +108,9 @@ void Mesh::finish() {
     ++used_vertices;
     const BoundaryNode& node = (*nodes)[static_cast<std::size_t>(v)];
     const bool convex = std::any_of(node.turns.begin(), node.turns.end(), [](signed char t) { return t > 0; });
-    const bool pinch = static_cast<int>(sector_first.size()) - sector_start[static_cast<std::size_t>(v)] >= 2;
-    corner[static_cast<std::size_t>(v)] = convex || pinch;
-    this->pinch[static_cast<std::size_t>(v)] = pinch;
+    const bool is_pinch = static_cast<int>(sector_first.size()) - sector_start[static_cast<std::size_t>(v)] >= 2;
+    corner[static_cast<std::size_t>(v)] = convex || is_pinch;
+    pinch[static_cast<std::size_t>(v)] = is_pinch;
   }
   sector_start[static_cast<std::size_t>(n)] = static_cast<int>(sector_first.size());
 }
