@@ -134,7 +134,9 @@ TEST(NavigationMesh, SameLengthsAsTheVisibilityGraphOnRandomScenes) {
         const ShortestPath po = open.shortest_path(a, b), pc = closed.shortest_path(a, b);
         if (po.status != PathStatus::found) continue;
         // Closing pinches removes paths: never shorter, sometimes none.
-        if (pc.status == PathStatus::found) EXPECT_GE(pc.length, po.length - 1e-9) << trial;
+        if (pc.status == PathStatus::found) {
+          EXPECT_GE(pc.length, po.length - 1e-9) << trial;
+        }
         closed_differs += pc.status != PathStatus::found || pc.length > po.length + 1e-9;
       }
     }
@@ -225,6 +227,7 @@ TEST(NavigationMesh, MovingAiArenaScenariosAgreeWithTheGraph) {
   const Scene s = polygon_map(grid);
   const std::vector<Scenario> scenarios = parse_scenarios(read_text_file(kTestData + "/movingai/arena.map.scen"));
   ASSERT_GT(scenarios.size(), 100u);
+  int same_path = 0;
   for (const Pinches pinches : {Pinches::open, Pinches::closed}) {
     const VisibilityGraph graph(s, {VisibilityMethod::sweep, {}, 0.0, 0, pinches});
     const NavigationMesh mesh(s, {{}, 0.0, pinches});
@@ -233,11 +236,20 @@ TEST(NavigationMesh, MovingAiArenaScenariosAgreeWithTheGraph) {
       const ShortestPath g = graph.shortest_path(a, b), m = mesh.shortest_path(a, b);
       expect_same(m, g, "scenario " + a.x.to_string() + " " + a.y.to_string() + " -> " + b.x.to_string() + " " + b.y.to_string());
       EXPECT_EQ(g.status, PathStatus::found);
+      // The same path: the same double exactly (the mesh rounds half-integer paths in
+      // double-double arithmetic, the graph always with MPFR).
+      if (m.points == g.points) {
+        EXPECT_EQ(m.length, g.length);
+        ++same_path;
+      }
       // Any-angle paths are never longer than the octile ones (which also avoid corner cuts).
-      if (g.status == PathStatus::found) EXPECT_LE(m.length, sc.optimal + 1e-4);
+      if (g.status == PathStatus::found) {
+        EXPECT_LE(m.length, sc.optimal + 1e-4);
+      }
       if (HasFatalFailure()) return;
     }
   }
+  EXPECT_GT(same_path, 200);
 }
 
 TEST(NavigationMesh, PointsOutsideTheFreeRegionGetTheGraphsStatuses) {
