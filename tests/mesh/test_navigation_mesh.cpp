@@ -252,6 +252,39 @@ TEST(NavigationMesh, MovingAiArenaScenariosAgreeWithTheGraph) {
   EXPECT_GT(same_path, 200);
 }
 
+TEST(NavigationMesh, RegressionsFromTheAdversarialReview) {
+  const std::string dir = kTestData + "/mesh/";
+  struct Case {
+    const char* scene;
+    const char* sx;
+    const char* sy;
+    const char* gx;
+    const char* gy;
+    bool box;  // a 1 x 0.2 box at 30 degrees
+  };
+  const Case cases[] = {
+      {"spike.scene", "5", "5.99999999999999999", "3", "2.5", false},
+      {"far-and-fine-rects.scene", "1000000000.000005", "1000000000.000006", "1000000000", "1000000000.000003", false},
+      {"squares-5x5.scene", "3.48301270189227718532265498652122914791107177734375",
+       "3.16339745962138518819983801222406327724456787109375", "1.5", "1", true},
+      {"offset-rect.scene", "1007", "1006.5", "1000.7", "1002", false},
+  };
+  for (const Case& c : cases) {
+    const Scene s = read_scene_file(dir + c.scene, std::nullopt, ReadOptions{false, false});
+    std::optional<Polygon> robot;
+    if (c.box) robot = make_rectangle(Decimal::parse("-0.5"), Decimal::parse("-0.1"), Decimal(1), Decimal::parse("0.2"));
+    const ExactPoint2 a{Decimal::parse(c.sx), Decimal::parse(c.sy)}, b{Decimal::parse(c.gx), Decimal::parse(c.gy)};
+    for (const Pinches p : {Pinches::open, Pinches::closed}) {
+      const VisibilityGraph graph(s, {VisibilityMethod::sweep, robot, c.box ? 30.0 : 0.0, 1, p});
+      const NavigationMesh mesh(s, {robot, c.box ? 30.0 : 0.0, p});
+      const ShortestPath g = graph.shortest_path(a, b);
+      ASSERT_EQ(g.status, PathStatus::found) << c.scene;
+      expect_same(mesh.shortest_path(a, b), g, c.scene);
+      expect_same(mesh.shortest_path(b, a), graph.shortest_path(b, a), std::string(c.scene) + " backwards");
+    }
+  }
+}
+
 TEST(NavigationMesh, PointsOutsideTheFreeRegionGetTheGraphsStatuses) {
   const Scene s = read_scene_file(kData + "/env1.scene");
   const NavigationMesh mesh(s);

@@ -142,23 +142,28 @@ int exact_compare_xy(const ExactNode& a, const ExactNode& b) {
   return cy < 0 ? -1 : (cy > 0 ? 1 : 0);
 }
 
-double exact_distance(const ExactNode& a, const ExactNode& b) {
+void exact_delta(const ExactNode& a, const ExactNode& b, double& dx, double& dy) {
   // The doubles suffice when their errors are below 2^-45 of the difference (the usual case);
   // else the exact difference rounded to the nearest double is within half a unit in the last
   // place.
-  const double dx = a.x - b.x, dy = a.y - b.y;
-  const double big = std::max(std::fabs(dx), std::fabs(dy));
-  if (a.err + b.err <= 0x1p-45 * big) {
-    // sqrt(dx² + dy²) is within an ulp or two of hypot's result, and much faster, unless the
-    // squares could under- or overflow.
-    if (big > 1e-140 && big < 1e140) return std::sqrt(dx * dx + dy * dy);
-    return std::hypot(dx, dy);
-  }
+  dx = a.x - b.x;
+  dy = a.y - b.y;
+  if (a.err + b.err <= 0x1p-45 * std::max(std::fabs(dx), std::fabs(dy))) return;
   thread_local mpq_class d;
   d = a.qx - b.qx;
-  const double exact_dx = nearest_double(d);
+  dx = nearest_double(d);
   d = a.qy - b.qy;
-  return std::hypot(exact_dx, nearest_double(d));
+  dy = nearest_double(d);
+}
+
+double exact_distance(const ExactNode& a, const ExactNode& b) {
+  double dx, dy;
+  exact_delta(a, b, dx, dy);
+  // sqrt(dx² + dy²) is within an ulp or two of hypot's result, and much faster, unless the
+  // squares could under- or overflow.
+  const double big = std::max(std::fabs(dx), std::fabs(dy));
+  if (big > 1e-140 && big < 1e140) return std::sqrt(dx * dx + dy * dy);
+  return std::hypot(dx, dy);
 }
 
 }  // namespace cspace::detail

@@ -35,6 +35,10 @@ ExactNode make_node(const mpq_class& x, const mpq_class& y);
 /// with doubles first; this is the exact stage.)
 int exact_orientation(const ExactNode& a, const ExactNode& b, const ExactNode& c);
 
+/// a - b as the doubles nearest the exact differences (from the doubles when their errors are
+/// far below the difference, else from the exact rationals).
+void exact_delta(const ExactNode& a, const ExactNode& b, double& dx, double& dy);
+
 /// The Euclidean distance, the double nearest to the exact one's square root as computed from
 /// the exact coordinate differences. (The doubles of nearby points far from the origin, 1e9 +
 /// 1e-6 and 1e9 + 2e-6, differ by up to 10 % from their exact difference.)

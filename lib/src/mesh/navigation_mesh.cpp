@@ -197,13 +197,13 @@ std::optional<double> exact_double(const Decimal& d) {
   return d.sign() < 0 ? -v : v;
 }
 
-// The exact node of a query point. Points whose coordinates are doubles exactly (cell centres,
-// integers) skip GMP's decimal parsing, and, in a mesh whose vertices are all doubles (where no
-// orientation needs the integer form), the common denominator.
-detail::ExactNode query_node(const ExactPoint2& p, bool doubles_mesh) {
+// The exact node of a query point. With `doubles` (every mesh vertex and both query points are
+// doubles exactly: cell centres, integers), the rationals are left out: every predicate and
+// distance then reads the doubles only (a point that is not a double would need the other's
+// rationals, so both or neither take this path).
+detail::ExactNode query_node(const ExactPoint2& p, bool doubles) {
+  if (!doubles) return detail::make_node(detail::to_mpq(p.x), detail::to_mpq(p.y));
   const std::optional<double> x = exact_double(p.x), y = exact_double(p.y);
-  if (!x || !y) return detail::make_node(detail::to_mpq(p.x), detail::to_mpq(p.y));
-  if (!doubles_mesh) return detail::make_node(mpq_class(*x), mpq_class(*y));
   // qx and qy are left at 0: with every point a double exactly, the predicates read only the
   // doubles, and the exact length (when it needs rationals) takes them from the doubles.
   detail::ExactNode n;
@@ -343,8 +343,10 @@ ShortestPath NavigationMesh::shortest_path(const ExactPoint2& start, const Exact
   const Impl& m = *impl_;
   ShortestPath result;
   const auto t0 = Clock::now();
-  const detail::ExactNode s = query_node(start, m.doubles);
-  const detail::ExactNode t = query_node(goal, m.doubles);
+  auto is_double = [](const ExactPoint2& p) { return exact_double(p.x) && exact_double(p.y); };
+  const bool doubles = m.doubles && is_double(start) && is_double(goal);
+  const detail::ExactNode s = query_node(start, doubles);
+  const detail::ExactNode t = query_node(goal, doubles);
   const mesh::Points points(m.mesh, s, t);
   const mesh::Place from = m.mesh.tris.empty() ? mesh::Place{} : m.place(points, points.start());
   const mesh::Place to = m.mesh.tris.empty() ? mesh::Place{} : m.place(points, points.goal());

@@ -407,52 +407,57 @@ class Search {
   }
 
   // Polyanya's h: the shortest distance from the root through the interval to the goal (the
-  // goal mirrored across the edge's line when it is on the root's side), in doubles.
+  // goal mirrored across the edge's line when it is on the root's side), in doubles, in
+  // coordinates relative to the root taken from exact differences (so points far from the origin
+  // with small features keep their shapes). Where the doubles cannot tell (the goal on a side
+  // of the cone, a side nearly parallel to the edge) it falls back to a smaller admissible value:
+  // the distance to the mirrored goal, or the straight distance to the goal.
   double heuristic(const Cone& c) const {
     const Triangle& t = tri(c.tri);
     const int a = t.v[next(c.entry)], b = t.v[prev(c.entry)];  // left and right end of the edge
     const ExactNode& r = pts_[s_.roots[static_cast<std::size_t>(c.root)].point];
-    const ExactNode& pa = pts_[a];
-    const ExactNode& pb = pts_[b];
-    const double ex = pb.x - pa.x, ey = pb.y - pa.y;
-    double tx = gx_, ty = gy_;
-    const double st = ex * (ty - pa.y) - ey * (tx - pa.x), sr = ex * (r.y - pa.y) - ey * (r.x - pa.x);
+    double ax, ay, bx, by, tx, ty;
+    exact_delta(pts_[a], r, ax, ay);
+    exact_delta(pts_[b], r, bx, by);
+    exact_delta(pts_[pts_.goal()], r, tx, ty);
+    const double straight = norm(tx, ty);
+    const double ex = bx - ax, ey = by - ay;
+    const double st = ex * (ty - ay) - ey * (tx - ax), sr = -ex * ay + ey * ax;
     if (st * sr > 0) {
       // Mirror the goal across the edge's line.
       const double len2 = ex * ex + ey * ey;
-      const double u = ((tx - pa.x) * ex + (ty - pa.y) * ey) / len2;
-      const double fx = pa.x + u * ex, fy = pa.y + u * ey;
+      const double u = ((tx - ax) * ex + (ty - ay) * ey) / len2;
+      const double fx = ax + u * ex, fy = ay + u * ey;
       tx = 2 * fx - tx;
       ty = 2 * fy - ty;
     }
     double lx, ly, rx, ry;
-    endpoint(r, c.left, pa, pb, a, lx, ly);
-    endpoint(r, c.right, pa, pb, b, rx, ry);
-    const double cl = (lx - r.x) * (ty - r.y) - (ly - r.y) * (tx - r.x);
-    const double cr = (rx - r.x) * (ty - r.y) - (ry - r.y) * (tx - r.x);
-    if (cl <= 0 && cr >= 0) return norm(tx - r.x, ty - r.y);
-    if (cl > 0) return norm(lx - r.x, ly - r.y) + norm(tx - lx, ty - ly);
-    return norm(rx - r.x, ry - r.y) + norm(tx - rx, ty - ry);
+    if (!endpoint(r, c.left, a, ax, ay, ex, ey, lx, ly) || !endpoint(r, c.right, b, ax, ay, ex, ey, rx, ry)) return straight;
+    const double through = norm(tx, ty);
+    const double cl = lx * ty - ly * tx, cr = rx * ty - ry * tx;
+    const double tl = 0x1p-40 * norm(lx, ly) * through, tr = 0x1p-40 * norm(rx, ry) * through;
+    if (cl <= tl && cr >= -tr) return through;
+    if (cl > 0) return norm(lx, ly) + norm(tx - lx, ty - ly);
+    return norm(rx, ry) + norm(tx - rx, ty - ry);
   }
-  // Where the ray from r in direction d meets the line through a and b (in doubles).
-  void endpoint(const ExactNode& r, Dir d, const ExactNode& a, const ExactNode& b, int end, double& x, double& y) const {
+  // Where the ray from the root in direction d meets the edge's line (the edge from (ax, ay)
+  // along (ex, ey), relative to the root), or false when the doubles cannot place it.
+  bool endpoint(const ExactNode& r, Dir d, int end, double ax, double ay, double ex, double ey, double& x, double& y) const {
     if (d.sign > 0 && d.p == end) {
-      x = pts_[end].x;
-      y = pts_[end].y;
-      return;
+      exact_delta(pts_[end], r, x, y);
+      return true;
     }
-    const ExactNode& p = pts_[d.p];
-    const double dx = d.sign * (p.x - r.x), dy = d.sign * (p.y - r.y);
-    const double ex = b.x - a.x, ey = b.y - a.y;
+    double dx, dy;
+    exact_delta(pts_[d.p], r, dx, dy);
+    dx *= d.sign;
+    dy *= d.sign;
     const double den = dx * ey - dy * ex;
-    const double s = den != 0 ? ((a.x - r.x) * ey - (a.y - r.y) * ex) / den : 0.0;
-    if (!(std::isfinite(s) && s > 0)) {
-      x = pts_[end].x;
-      y = pts_[end].y;
-      return;
-    }
-    x = r.x + s * dx;
-    y = r.y + s * dy;
+    if (!(std::fabs(den) > 0x1p-30 * (std::fabs(dx) + std::fabs(dy)) * (std::fabs(ex) + std::fabs(ey)))) return false;
+    const double s = (ax * ey - ay * ex) / den;
+    if (!(std::isfinite(s) && s > 0)) return false;
+    x = s * dx;
+    y = s * dy;
+    return true;
   }
 
   // The cone enters triangle t through edge `entry`: split it at the third vertex o into the
