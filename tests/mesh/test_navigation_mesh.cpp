@@ -268,6 +268,8 @@ TEST(NavigationMesh, RegressionsFromTheAdversarialReview) {
       {"squares-5x5.scene", "3.48301270189227718532265498652122914791107177734375",
        "3.16339745962138518819983801222406327724456787109375", "1.5", "1", true},
       {"offset-rect.scene", "1007", "1006.5", "1000.7", "1002", false},
+      {"notch.scene", "0.5100000000000000088817841970012523233890533447265625", "0.40000000000000002220446049250313080847263336181640625",
+       "0.4", "0.3", false},
   };
   for (const Case& c : cases) {
     const Scene s = read_scene_file(dir + c.scene, std::nullopt, ReadOptions{false, false});

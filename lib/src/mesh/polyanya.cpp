@@ -422,8 +422,11 @@ class Search {
     exact_delta(pts_[pts_.goal()], r, tx, ty);
     const double straight = norm(tx, ty);
     const double ex = bx - ax, ey = by - ay;
-    const double st = ex * (ty - ay) - ey * (tx - ax), sr = -ex * ay + ey * ax;
-    if (st * sr > 0) {
+    // The triangle entered lies left of a -> b and the root right of it (a cone enters through
+    // the edge from the root's side), so the goal is on the root's side exactly when it is
+    // right of a -> b: an exact test (the root can lie within rounding of the edge's line,
+    // where a side computed in doubles is noise).
+    if (pts_.orient(a, b, pts_.goal()) < 0) {
       // Mirror the goal across the edge's line.
       const double len2 = ex * ex + ey * ey;
       const double u = ((tx - ax) * ex + (ty - ay) * ey) / len2;
