@@ -113,9 +113,9 @@ struct Place {
 /// outside it.
 Place place_in(const Mesh& mesh, const Points& points, int t, int p);
 
-/// The connected parts a query point can start in or reach: its triangle's, or at a vertex
-/// every sector's (a start or goal at a pinch may use any of them).
-std::vector<int> components_at(const Mesh& mesh, const Place& place);
+/// Do two query places share a connected part? A place's parts are its triangle's, or at a
+/// vertex every sector's (a start or goal at a pinch may use any of them).
+bool connected(const Mesh& mesh, const Place& a, const Place& b);
 
 /// What one search found.
 struct Found {

@@ -366,9 +366,7 @@ ShortestPath NavigationMesh::shortest_path(const ExactPoint2& start, const Exact
   }
   const auto t1 = Clock::now();
   // Different connected parts: no path, without a search (which would sweep the whole part).
-  const std::vector<int> here = mesh::components_at(m.mesh, from), there = mesh::components_at(m.mesh, to);
-  const bool connected = std::any_of(here.begin(), here.end(), [&](int c) { return std::find(there.begin(), there.end(), c) != there.end(); });
-  const mesh::Found found = connected ? mesh::search(m.mesh, points, from, to, m.pinches == Pinches::open) : mesh::Found{};
+  const mesh::Found found = mesh::connected(m.mesh, from, to) ? mesh::search(m.mesh, points, from, to, m.pinches == Pinches::open) : mesh::Found{};
   result.search_seconds = seconds_since(t1);
   result.settled = found.expanded;
   result.query_edges = found.generated;
@@ -389,7 +387,8 @@ ShortestPath NavigationMesh::shortest_path(const ExactPoint2& start, const Exact
   };
   const detail::ExactNode* previous = nullptr;
   bool halves = true;
-  std::vector<double> squares;
+  thread_local std::vector<double> squares;  // reused: no allocation per query
+  squares.clear();
   for (int id : found.points) {
     const detail::ExactNode& at = points[id];
     if (previous && same(at, *previous)) continue;

@@ -142,16 +142,16 @@ void Mesh::label_components(bool open_pinches) {
   }
 }
 
-std::vector<int> components_at(const Mesh& mesh, const Place& place) {
-  std::vector<int> out;
-  if (place.kind == Place::Kind::vertex) {
-    for (int i = mesh.fan_start[static_cast<std::size_t>(place.vertex)]; i < mesh.fan_start[static_cast<std::size_t>(place.vertex) + 1]; ++i) {
-      out.push_back(mesh.component[static_cast<std::size_t>(mesh.fan[static_cast<std::size_t>(i)].tri)]);
+bool connected(const Mesh& mesh, const Place& a, const Place& b) {
+  // The triangles a place can start in: its own, or at a vertex every one round it.
+  auto each = [&](const Place& p, auto&& f) {
+    if (p.kind != Place::Kind::vertex) return f(mesh.component[static_cast<std::size_t>(p.tri)]);
+    for (int i = mesh.fan_start[static_cast<std::size_t>(p.vertex)]; i < mesh.fan_start[static_cast<std::size_t>(p.vertex) + 1]; ++i) {
+      if (f(mesh.component[static_cast<std::size_t>(mesh.fan[static_cast<std::size_t>(i)].tri)])) return true;
     }
-  } else {
-    out.push_back(mesh.component[static_cast<std::size_t>(place.tri)]);
-  }
-  return out;
+    return false;
+  };
+  return each(a, [&](int ca) { return each(b, [&](int cb) { return ca == cb; }); });
 }
 
 Place place_in(const Mesh& mesh, const Points& points, int t, int p) {
@@ -207,8 +207,16 @@ struct Entry {
   bool operator<(const Entry& o) const { return f > o.f || (f == o.f && g < o.g); }  // a min-heap on f, deeper first
 };
 
+// A cone from a corner through the far edge of one of its triangles.
+struct Pending {
+  FanEntry e;
+  Dir left, right;
+};
+
 // Per-thread buffers, reused from query to query: the best g known per corner.
 struct Scratch {
+  std::vector<int> goal_tris;
+  std::vector<Pending> regions;
   std::vector<double> best_g, done_g;
   std::vector<int> best_parent, checked_root;
   std::vector<std::uint32_t> stamp;
@@ -228,7 +236,8 @@ constexpr double kShrink = 1.0 - 0x1p-40;
 class Search {
  public:
   Search(const Mesh& mesh, const Points& points, const Place& goal, bool open_pinches, Scratch& s)
-      : m_(mesh), pts_(points), open_(open_pinches), s_(s) {
+      : m_(mesh), pts_(points), open_(open_pinches), s_(s), goal_tris_(s.goal_tris), regions_(s.regions) {
+    goal_tris_.clear();
     const std::size_t n = static_cast<std::size_t>(mesh.vertices());
     if (s_.stamp.size() != n) {
       s_.stamp.assign(n, 0);
@@ -320,12 +329,6 @@ class Search {
   }
 
  private:
-  // A cone from a corner through the far edge of one of its triangles.
-  struct Pending {
-    FanEntry e;
-    Dir left, right;
-  };
-
   const Triangle& tri(int t) const { return m_.tris[static_cast<std::size_t>(t)]; }
   // Side of point q against the ray from root point r in direction d: +1 left, -1 right.
   int side(int r, Dir d, int q) const { return d.sign * pts_.orient(r, d.p, q); }
@@ -637,8 +640,8 @@ class Search {
   const Points& pts_;
   const bool open_;
   Scratch& s_;
-  std::vector<int> goal_tris_;
-  std::vector<Pending> regions_;
+  std::vector<int>& goal_tris_;    // the triangles holding the goal (the scratch's buffer)
+  std::vector<Pending>& regions_;  // a corner's cones (the scratch's buffer)
   double gx_ = 0, gy_ = 0;
   std::size_t expanded_ = 0, generated_ = 0;
 };
