@@ -146,13 +146,6 @@ const World& world(int index) {
   return worlds.emplace(index, std::move(w)).first->second;
 }
 
-std::size_t resident_bytes() {
-  std::ifstream statm("/proc/self/statm");
-  std::size_t pages = 0, resident = 0;
-  statm >> pages >> resident;
-  return resident * 4096;
-}
-
 struct Engine {
   std::unique_ptr<NavigationMesh> mesh;
   std::unique_ptr<VisibilityGraph> graph;
@@ -171,21 +164,19 @@ Engine build(const World& w, bool mesh, Pinches pinches) {
 
 const char* const kWorlds[] = {"arena", "den520d", "brc202d", "generated", "generated-sealed", "spiral"};
 
-// Arguments: world, engine (1 mesh, 0 graph). Everything before the first query; the resident
-// memory the engine added (measured on the first build).
+// Arguments: world, engine (1 mesh, 0 graph). Everything before the first query. (Memory is
+// measured by the app, `visgraph MAP.poly --queries Q`, from the process's peak resident set: a
+// resident-set difference inside this process reuses freed pages and says little.)
 void BM_Prepare(benchmark::State& state) {
   const World& w = world(static_cast<int>(state.range(0)));
   const bool mesh = state.range(1) != 0;
-  std::size_t vertices = 0, added = 0;
+  std::size_t vertices = 0;
   for (auto _ : state) {
-    const std::size_t before = resident_bytes();
     const Engine e = build(w, mesh, Pinches::closed);
-    added = std::max(added, resident_bytes() - std::min(before, resident_bytes()));
     vertices = e.vertices();
     benchmark::DoNotOptimize(vertices);
   }
   state.counters["vertices"] = static_cast<double>(vertices);
-  state.counters["memory_MB"] = static_cast<double>(added) / 1e6;
   state.SetLabel(std::string(kWorlds[state.range(0)]) + (mesh ? " mesh" : " graph"));
 }
 

@@ -8,11 +8,23 @@
 
 #include <cspace/exact.hpp>
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstddef>
 #include <string>
+#include <vector>
 
 namespace cspace::apps {
+
+/// The p-quantile (0 <= p <= 1) of sorted, non-empty values, interpolating linearly between the
+/// two nearest (the median of an even count is the mean of the middle two).
+inline double quantile(const std::vector<double>& sorted, double p) {
+  const double h = static_cast<double>(sorted.size() - 1) * p;
+  const std::size_t lo = static_cast<std::size_t>(std::floor(h));
+  const std::size_t hi = std::min(lo + 1, sorted.size() - 1);
+  return sorted[lo] + (h - static_cast<double>(lo)) * (sorted[hi] - sorted[lo]);
+}
 
 /// The shortest text that reads back as the same double: `4.5`, `0.1`, and
 /// `1000000000.0000035` for a point 3.5e-6 from 1e9 (where ten significant digits would print

@@ -16,13 +16,6 @@ namespace {
 
 constexpr double kLeft = 86, kRight = 24, kTop = 44, kBottom = 110, kHeight = 420, kSlot = 96;
 
-double quantile(const std::vector<double>& sorted, double p) {
-  const double h = (sorted.size() - 1) * p;
-  const std::size_t lo = static_cast<std::size_t>(std::floor(h));
-  const std::size_t hi = std::min(lo + 1, sorted.size() - 1);
-  return sorted[lo] + (h - lo) * (sorted[hi] - sorted[lo]);
-}
-
 std::string num(double v) {
   std::ostringstream s;
   s.precision(6);

@@ -143,13 +143,6 @@ class Engine {
   SearchAlgorithm search_;
 };
 
-double median_of(std::vector<double> v) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  const std::size_t h = v.size() / 2;
-  return v.size() % 2 ? v[h] : (v[h - 1] + v[h]) / 2;
-}
-
 std::string microseconds(double seconds) {
   char text[32];
   std::snprintf(text, sizeof text, "%.1f", seconds * 1e6);
@@ -228,7 +221,7 @@ int main(int argc, char** argv) {
     const VisibilityMethod method = method_text == "naive"   ? VisibilityMethod::naive
                                     : method_text == "reduced" ? VisibilityMethod::reduced
                                                                : VisibilityMethod::sweep;
-    const Pinches pinches = pinches_text == "closed" ? Pinches::closed : Pinches::open;
+    const Pinches pinches = *pinches_from_string(pinches_text);  // CLI checked the name
     const SearchAlgorithm search = search_text == "dijkstra" ? SearchAlgorithm::dijkstra : SearchAlgorithm::astar;
     VisibilityOptions graph_options{method, std::nullopt, heading, threads, pinches};
     NavigationMeshOptions mesh_options{std::nullopt, heading, pinches};
@@ -298,11 +291,15 @@ int main(int argc, char** argv) {
         }
       }
       std::cout << out.str();
-      double total = 0, most = 0;
-      for (double t : seconds) total += t, most = std::max(most, t);
-      std::cerr << "visgraph: " << apps::count(queries.size(), "query", "queries") << ", median " << microseconds(median_of(seconds))
-                << " us, mean " << microseconds(queries.empty() ? 0.0 : total / static_cast<double>(queries.size())) << " us, max "
-                << microseconds(most) << " us; " << engine_line() << "; memory " << apps::shortest(static_cast<double>(peak_after_build) / 1e6)
+      std::vector<double> sorted = seconds;
+      std::sort(sorted.begin(), sorted.end());
+      double total = 0;
+      for (double t : sorted) total += t;
+      const bool none = sorted.empty();
+      std::cerr << "visgraph: " << apps::count(queries.size(), "query", "queries") << ", median "
+                << microseconds(none ? 0.0 : apps::quantile(sorted, 0.5)) << " us, mean "
+                << microseconds(none ? 0.0 : total / static_cast<double>(sorted.size())) << " us, max "
+                << microseconds(none ? 0.0 : sorted.back()) << " us; " << engine_line() << "; memory " << apps::shortest(static_cast<double>(peak_after_build) / 1e6)
                 << " MB peak resident (" << apps::shortest(static_cast<double>(peak_after_build > resident_before ? peak_after_build - resident_before : 0) / 1e6)
                 << " MB over the process before the build)\n";
       return 0;

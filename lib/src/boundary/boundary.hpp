@@ -90,6 +90,20 @@ class Boundary {
   std::vector<int> by_xy_;  // node ids sorted by (x, y), for find_node
 };
 
+/// The side of a directed line through node v that the obstacle wedge (prev, next) at v lies on,
+/// for a line that does not point strictly into the wedge (so the wedge lies in one closed half):
+/// +1 left, -1 right. `side(p)` is the exact orientation of point p against the line; for a
+/// straight wedge along the line (both rays on it), the wedge is the half-plane left of
+/// v -> prev, so left exactly when `ahead(prev)`: prev lies ahead of v along the line. Shared by
+/// the visibility graph's closed pinches and the navigation mesh's bends.
+template <class Side, class Ahead>
+int wedge_side(int prev, int next, const Side& side, const Ahead& ahead) {
+  int s = side(prev);
+  if (s == 0) s = side(next);
+  if (s == 0) s = ahead(prev) ? 1 : -1;
+  return s;
+}
+
 /// Fills every node's `turns` from its wedges (exact).
 void compute_turns(std::vector<BoundaryNode>& nodes);
 

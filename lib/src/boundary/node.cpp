@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 namespace cspace::detail {
 namespace {
@@ -164,6 +165,56 @@ double exact_distance(const ExactNode& a, const ExactNode& b) {
   const double big = std::max(std::fabs(dx), std::fabs(dy));
   if (big > 1e-140 && big < 1e140) return std::sqrt(dx * dx + dy * dy);
   return std::hypot(dx, dy);
+}
+
+namespace {
+
+// The double nearest Σ √s for squares s that are doubles exactly, when the double-double sum's
+// error bound settles the rounding.
+std::optional<double> nearest_root_sum_of_doubles(const std::vector<double>& squares) {
+  double hi = 0, lo = 0;
+  for (const double s : squares) {
+    if (s == 0) continue;
+    const double h = std::sqrt(s);
+    const double l = std::fma(-h, h, s) / (2 * h);
+    const double t = hi + h;
+    const double bv = t - hi;
+    const double e = (hi - (t - bv)) + (h - bv);  // hi + h = t + e exactly
+    hi = t;
+    lo += e + l;
+  }
+  const double sum = hi + lo;
+  const double bv = sum - hi;
+  const double err = (hi - (sum - bv)) + (lo - bv);  // hi + lo = sum + err exactly
+  const double n = static_cast<double>(squares.size()) + 2;
+  const double bound = n * n * 0x1p-100 * sum;
+  const double up = (std::nextafter(sum, HUGE_VAL) - sum) / 2;
+  const double down = (sum - std::nextafter(sum, -HUGE_VAL)) / 2;
+  if (err + bound < up && err - bound > -down) return sum;
+  return std::nullopt;
+}
+
+}  // namespace
+
+double exact_length(const std::vector<const ExactNode*>& points) {
+  const bool halves = std::all_of(points.begin(), points.end(), [](const ExactNode* p) { return small_halves(*p); });
+  if (halves) {
+    thread_local std::vector<double> squares;  // reused: no allocation per path
+    squares.clear();
+    for (std::size_t i = 1; i < points.size(); ++i) {
+      const double dx = points[i]->x - points[i - 1]->x, dy = points[i]->y - points[i - 1]->y;
+      squares.push_back(dx * dx + dy * dy);
+    }
+    if (const std::optional<double> fast = nearest_root_sum_of_doubles(squares)) return *fast;
+  }
+  auto qx = [](const ExactNode& n) { return n.doubles_exact ? mpq_class(n.x) : n.qx; };
+  auto qy = [](const ExactNode& n) { return n.doubles_exact ? mpq_class(n.y) : n.qy; };
+  std::vector<RootTerm> lengths;
+  for (std::size_t i = 1; i < points.size(); ++i) {
+    const mpq_class dx = qx(*points[i]) - qx(*points[i - 1]), dy = qy(*points[i]) - qy(*points[i - 1]);
+    lengths.push_back({1, dx * dx + dy * dy});
+  }
+  return nearest_root_sum(lengths);
 }
 
 }  // namespace cspace::detail

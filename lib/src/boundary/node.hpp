@@ -7,6 +7,9 @@
 
 #include <gmpxx.h>
 
+#include <cmath>
+#include <vector>
+
 namespace cspace::detail {
 
 /// A point with its exact value in three forms, so a predicate takes the cheapest exact route:
@@ -43,6 +46,30 @@ void exact_delta(const ExactNode& a, const ExactNode& b, double& dx, double& dy)
 /// the exact coordinate differences. (The doubles of nearby points far from the origin, 1e9 +
 /// 1e-6 and 1e9 + 2e-6, differ by up to 10 % from their exact difference.)
 double exact_distance(const ExactNode& a, const ExactNode& b);
+
+/// True when both coordinates are exact doubles that are multiples of 1/2 below 2^24 in
+/// magnitude: for such points every coordinate difference, every product of two and the
+/// orientation determinant are exact in doubles (grid maps, cell centres).
+inline bool small_halves(const ExactNode& n) {
+  auto ok = [](double v) {
+    const double h = v * 2;
+    return std::floor(h) == h && h < 0x1p25 && h > -0x1p25;
+  };
+  return n.doubles_exact && ok(n.x) && ok(n.y);
+}
+
+/// Are a and b the same point? (Exact: the doubles when both are exact, else the rationals.)
+inline bool same_point(const ExactNode& a, const ExactNode& b) {
+  return a.doubles_exact && b.doubles_exact ? a.x == b.x && a.y == b.y : a.qx == b.qx && a.qy == b.qy;
+}
+
+/// The length of the polyline through `points`: the double nearest the exact sum of its
+/// segments' lengths. When every point is small_halves() the squared lengths are exact doubles
+/// and a double-double sum (each root as h + (s - h²) / 2h, the residual exact by fma) settles
+/// the rounding unless the sum lies within 2^-100 of a rounding boundary; otherwise, and then,
+/// nearest_root_sum() on the exact rationals (MPFR). Nodes whose doubles are exact may leave
+/// their rationals unset.
+double exact_length(const std::vector<const ExactNode*>& points);
 
 /// Sign of the lexicographic (x, then y) comparison of a and b, exactly.
 int exact_compare_xy(const ExactNode& a, const ExactNode& b);

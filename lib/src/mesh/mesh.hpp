@@ -6,7 +6,6 @@
 
 #include "boundary/boundary.hpp"
 
-#include <cmath>
 #include <cstddef>
 #include <vector>
 
@@ -51,19 +50,6 @@ struct Mesh {
   /// through pinch vertices (from one sector into another).
   void label_components(bool open_pinches);
 };
-
-inline bool n_is_integer(double v) { return std::floor(v) == v; }
-
-/// True when both coordinates are exact doubles that are multiples of 1/2 below 2^24 in
-/// magnitude: for three such points every difference, product and the determinant of the
-/// orientation test are exact in doubles, so its sign needs no filter (grid maps, cell centres).
-inline bool small_halves(const ExactNode& n) {
-  auto ok = [](double v) {
-    const double h = v * 2;
-    return n_is_integer(h) && h < 0x1p25 && h > -0x1p25;
-  };
-  return n.doubles_exact && ok(n.x) && ok(n.y);
-}
 
 /// The mesh vertices plus the two query points, ids vertices() and vertices() + 1, with exact
 /// orientation (a floating-point filter with an error bound, then the exact stage).

@@ -197,48 +197,26 @@ std::optional<double> exact_double(const Decimal& d) {
   return d.sign() < 0 ? -v : v;
 }
 
-// The exact node of a query point. With `doubles` (every mesh vertex and both query points are
-// doubles exactly: cell centres, integers), the rationals are left out: every predicate and
-// distance then reads the doubles only (a point that is not a double would need the other's
-// rationals, so both or neither take this path).
-detail::ExactNode query_node(const ExactPoint2& p, bool doubles) {
-  if (!doubles) return detail::make_node(detail::to_mpq(p.x), detail::to_mpq(p.y));
-  const std::optional<double> x = exact_double(p.x), y = exact_double(p.y);
-  // qx and qy are left at 0: with every point a double exactly, the predicates read only the
-  // doubles, and the exact length (when it needs rationals) takes them from the doubles.
-  detail::ExactNode n;
-  n.x = *x;
-  n.y = *y;
-  n.err = 0.0;
-  n.doubles_exact = true;
-  return n;
-}
-
-// The double nearest Σ √s for squares s that are doubles exactly, from a double-double sum
-// (each root as h + (s - h²) / 2h with the residual exact by fma), when its error bound settles
-// the rounding; nothing when it does not (a sum within 2^-100 of a rounding boundary: the caller
-// then takes the exact route).
-std::optional<double> nearest_root_sum_dd(const std::vector<double>& squares) {
-  double hi = 0, lo = 0;
-  for (const double s : squares) {
-    if (s == 0) continue;
-    const double h = std::sqrt(s);
-    const double l = std::fma(-h, h, s) / (2 * h);
-    const double t = hi + h;
-    const double bv = t - hi;
-    const double e = (hi - (t - bv)) + (h - bv);  // hi + h = t + e exactly
-    hi = t;
-    lo += e + l;
+// The exact nodes of a query's start and goal. In a mesh whose vertices are all doubles exactly,
+// a start and goal that are doubles too (cell centres, integers) skip the rationals: every
+// predicate and distance then reads the doubles only, and exact_length() takes the rationals
+// from the doubles. A point that is not a double would need the other's rationals, so both
+// points take this path or neither does.
+std::pair<detail::ExactNode, detail::ExactNode> query_nodes(const ExactPoint2& start, const ExactPoint2& goal, bool doubles_mesh) {
+  const std::optional<double> c[4] = {exact_double(start.x), exact_double(start.y), exact_double(goal.x), exact_double(goal.y)};
+  if (!(doubles_mesh && c[0] && c[1] && c[2] && c[3])) {
+    return {detail::make_node(detail::to_mpq(start.x), detail::to_mpq(start.y)),
+            detail::make_node(detail::to_mpq(goal.x), detail::to_mpq(goal.y))};
   }
-  const double sum = hi + lo;
-  const double bv = sum - hi;
-  const double err = (hi - (sum - bv)) + (lo - bv);  // hi + lo = sum + err exactly
-  const double n = static_cast<double>(squares.size()) + 2;
-  const double bound = n * n * 0x1p-100 * sum;
-  const double up = (std::nextafter(sum, HUGE_VAL) - sum) / 2;
-  const double down = (sum - std::nextafter(sum, -HUGE_VAL)) / 2;
-  if (err + bound < up && err - bound > -down) return sum;
-  return std::nullopt;
+  auto node = [](double x, double y) {
+    detail::ExactNode n;  // qx and qy stay 0 (see above)
+    n.x = x;
+    n.y = y;
+    n.err = 0.0;
+    n.doubles_exact = true;
+    return n;
+  };
+  return {node(*c[0], *c[1]), node(*c[2], *c[3])};
 }
 
 }  // namespace
@@ -343,10 +321,7 @@ ShortestPath NavigationMesh::shortest_path(const ExactPoint2& start, const Exact
   const Impl& m = *impl_;
   ShortestPath result;
   const auto t0 = Clock::now();
-  auto is_double = [](const ExactPoint2& p) { return exact_double(p.x) && exact_double(p.y); };
-  const bool doubles = m.doubles && is_double(start) && is_double(goal);
-  const detail::ExactNode s = query_node(start, doubles);
-  const detail::ExactNode t = query_node(goal, doubles);
+  const auto [s, t] = query_nodes(start, goal, m.doubles);
   const mesh::Points points(m.mesh, s, t);
   const mesh::Place from = m.mesh.tris.empty() ? mesh::Place{} : m.place(points, points.start());
   const mesh::Place to = m.mesh.tris.empty() ? mesh::Place{} : m.place(points, points.goal());
@@ -377,49 +352,17 @@ ShortestPath NavigationMesh::shortest_path(const ExactPoint2& start, const Exact
     return result;
   }
   result.status = PathStatus::found;
-  // The reported length is the nearest double of the exact sum, as the visibility graph's: from
-  // doubles when every segment's squared length is a double exactly (small half-integer
-  // coordinates, so differences and squares are exact) and the double-double sum decides the
-  // rounding, else from the exact rationals (MPFR).
-  // A start or goal at a corner is listed once.
-  auto same = [](const detail::ExactNode& a, const detail::ExactNode& b) {
-    return a.doubles_exact && b.doubles_exact ? a.x == b.x && a.y == b.y : a.qx == b.qx && a.qy == b.qy;
-  };
-  const detail::ExactNode* previous = nullptr;
-  bool halves = true;
-  thread_local std::vector<double> squares;  // reused: no allocation per query
-  squares.clear();
+  // The reported length is the nearest double of the exact sum, as the visibility graph's. A
+  // start or goal at a corner is listed once.
+  std::vector<const detail::ExactNode*> path;
   for (int id : found.points) {
     const detail::ExactNode& at = points[id];
-    if (previous && same(at, *previous)) continue;
+    if (!path.empty() && detail::same_point(at, *path.back())) continue;
+    path.push_back(&at);
     result.points.emplace_back(at.x, at.y);
-    halves = halves && mesh::small_halves(at);
-    if (previous && halves) {
-      const double dx = at.x - previous->x, dy = at.y - previous->y;
-      squares.push_back(dx * dx + dy * dy);
-    }
-    previous = &at;
   }
   if (result.points.size() == 1) result.points.push_back(result.points.front());
-  const std::optional<double> fast = halves ? nearest_root_sum_dd(squares) : std::nullopt;
-  if (fast) {
-    result.length = *fast;
-  } else {
-    std::vector<detail::RootTerm> lengths;
-    const detail::ExactNode* last = nullptr;
-    auto qx = [](const detail::ExactNode& n) { return n.doubles_exact ? mpq_class(n.x) : n.qx; };
-    auto qy = [](const detail::ExactNode& n) { return n.doubles_exact ? mpq_class(n.y) : n.qy; };
-    for (int id : found.points) {
-      const detail::ExactNode& at = points[id];
-      if (last && same(at, *last)) continue;
-      if (last) {
-        const mpq_class dx = qx(at) - qx(*last), dy = qy(at) - qy(*last);
-        lengths.push_back({1, dx * dx + dy * dy});
-      }
-      last = &at;
-    }
-    result.length = detail::nearest_root_sum(lengths);
-  }
+  result.length = detail::exact_length(path);
   return result;
 }
 

@@ -7,9 +7,10 @@
 // cone's cut through that edge). Expanding the node splits the cone at the triangle's third
 // vertex into the parts that leave through its other two edges (the observable successors).
 // Polyanya's non-observable successors (the regions behind a corner, turned into from there)
-// are generated here when the corner itself is expanded: a corner seen inside or on the edge of
-// a cone becomes a candidate root with g = g(root) + |root corner|, kept only when no better g
-// is known for it (Polyanya's root-level pruning), and expanding it sends cones into the part
+// are generated here when the corner itself is expanded: a corner on a side of a cone (or, with
+// open pinches, a pinch anywhere in it) becomes a candidate root with g = g(root) +
+// |root corner|, kept only when the path can bend there and no better g is known for it
+// (Polyanya's root-level pruning), and expanding it sends cones into the part
 // of its sector that is hidden behind it: from the straight continuation of the incoming
 // direction round to the sector's boundary edge, on each side where that edge comes before the
 // direction back to the root (a bend elsewhere would not be taut). With open pinches, a corner
@@ -22,7 +23,6 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
-#include <queue>
 
 namespace cspace::detail::mesh {
 
@@ -218,7 +218,7 @@ struct Scratch {
   std::vector<int> goal_tris;
   std::vector<Pending> regions;
   std::vector<double> best_g, done_g;
-  std::vector<int> best_parent, checked_root;
+  std::vector<int> best_parent, best_bends, checked_root;
   std::vector<std::uint32_t> stamp;
   std::uint32_t current = 0;
   std::vector<Root> roots;
@@ -244,6 +244,7 @@ class Search {
       s_.best_g.assign(n, kInf);
       s_.done_g.assign(n, kInf);
       s_.best_parent.assign(n, -1);
+      s_.best_bends.assign(n, 0);
       s_.checked_root.assign(n, -1);
       s_.current = 0;
     }
@@ -266,9 +267,6 @@ class Search {
         if (nb >= 0) goal_tris_.push_back(nb);
       }
     }
-    const ExactNode& t = pts_[pts_.goal()];
-    gx_ = t.x;
-    gy_ = t.y;
   }
 
   Found run(const Place& start) {
@@ -314,7 +312,7 @@ class Search {
         if (e.g > s_.best_g[c] || s_.done_g[c] == e.g) continue;  // a better root, or done
         s_.done_g[c] = e.g;
         ++expanded_;
-        expand_corner(e.id, e.g, s_.best_parent[c]);
+        expand_corner(e.id, e.g, s_.best_parent[c], s_.best_bends[c]);
         continue;
       }
       const Cone cone = s_.cones[static_cast<std::size_t>(e.id)];
@@ -348,6 +346,7 @@ class Search {
     s_.best_g[i] = kInf;
     s_.done_g[i] = kInf;
     s_.best_parent[i] = -1;
+    s_.best_bends[i] = 0;
     s_.checked_root[i] = -1;
   }
   int add_root(int point, int parent, double g) {
@@ -372,9 +371,11 @@ class Search {
     s_.checked_root[static_cast<std::size_t>(c)] = root;
     const double g = r.g + dist(r.point, c);
     if (!(g < s_.best_g[static_cast<std::size_t>(c)])) return;
-    if (turn_sides(c, r.point) == 0 && !(open_ && m_.pinch[static_cast<std::size_t>(c)])) return;
+    const int bends = turn_sides(c, r.point);
+    if (bends == 0 && !(open_ && m_.pinch[static_cast<std::size_t>(c)])) return;
     s_.best_g[static_cast<std::size_t>(c)] = g;
     s_.best_parent[static_cast<std::size_t>(c)] = root;
+    s_.best_bends[static_cast<std::size_t>(c)] = bends;
     push({g + kShrink * dist(c, pts_.goal()), g, 1, c});
   }
 
@@ -391,8 +392,8 @@ class Search {
     const Triangle& tr = tri(t);
     const int r = s_.roots[static_cast<std::size_t>(root)].point;
     const int x = tr.v[next(k)], y = tr.v[prev(k)];  // right and left end, seen from the root
-    if (side(r, right, x) == 0) candidate(root, x);
-    if (side(r, left, y) == 0) candidate(root, y);
+    if (on_ray(r, right, x)) candidate(root, x);
+    if (on_ray(r, left, y)) candidate(root, y);
     if (is_goal_tri(t) && in_cone(r, left, right, pts_.goal())) goal_seen(root);
     if (tr.nb[k] >= 0) push_cone(root, tr.nb[k], tr.nb_edge[k], left, right);
   }
@@ -511,12 +512,13 @@ class Search {
     }
   }
 
-  // Corner c, reached with g from root `parent`: cones into the regions hidden behind it.
-  void expand_corner(int c, double g, int parent) {
+  // Corner c, reached with g from root `parent`, bending to `bends` (turn_sides()): cones into
+  // the regions hidden behind it.
+  void expand_corner(int c, double g, int parent, int bends) {
     const int r = s_.roots[static_cast<std::size_t>(parent)].point;
     const int root = add_root(c, parent, g);
     regions_.clear();
-    hidden_regions(c, r, &regions_);
+    hidden_regions(c, r, bends, regions_);
     for (const Pending& p : regions_) emit(root, p.e.tri, p.e.corner, p.left, p.right);
   }
 
@@ -534,24 +536,19 @@ class Search {
       const int ad = -pts_.orient(c, prev, r), db = -pts_.orient(c, r, next);
       const bool inside = turn > 0 ? (ad > 0 && db > 0) : turn < 0 ? (ad > 0 || db > 0) : ad > 0;
       if (inside) return 0;
-      int side = pts_.orient(r, c, prev);
-      if (side == 0) side = pts_.orient(r, c, next);
-      if (side == 0) {
-        // A straight wedge along the line: the half-plane left of c -> prev.
-        const bool prev_ahead = exact_compare_xy(pts_[c], pts_[prev]) == exact_compare_xy(pts_[r], pts_[c]);
-        side = prev_ahead ? 1 : -1;
-      }
+      const int side = wedge_side(
+          prev, next, [&](int p) { return pts_.orient(r, c, p); },
+          [&](int p) { return exact_compare_xy(pts_[c], pts_[p]) == exact_compare_xy(pts_[r], pts_[c]); });
       sides |= side > 0 ? 2 : 1;
     }
     return sides == 3 ? 0 : sides;
   }
 
   // The cones from corner c into what it hides from root point r: from the straight
-  // continuation of r -> c round to the arrival sector's boundary edge, on each side where that
-  // edge comes before the direction back to r (elsewhere a bend at c would not be taut); with
-  // open pinches, every other sector whole. Appends them to `out` (when given); true when there
-  // is at least one.
-  bool hidden_regions(int c, int r, std::vector<Pending>* out) {
+  // continuation of r -> c round to the arrival sector's boundary edge, on each side `bends`
+  // names where that edge comes before the direction back to r (elsewhere a bend at c would not
+  // be taut); with open pinches, every other sector whole. Appends them to `out`.
+  void hidden_regions(int c, int r, int bends, std::vector<Pending>& out) const {
     const Dir toward{r, 1}, ahead{r, -1};
     const int first_sector = m_.sector_start[static_cast<std::size_t>(c)];
     const int sectors = m_.sector_start[static_cast<std::size_t>(c) + 1] - first_sector;
@@ -565,75 +562,59 @@ class Search {
       x = tr.v[next(e.corner)];  // clockwise side
       y = tr.v[prev(e.corner)];  // counter-clockwise side
     };
-    // The sector the path arrives through (the direction back to the root lies in it), and
-    // the fan triangle in it that holds the straight continuation, if any.
-    int arrival = -1, ahead_at = -1;
-    for (int s = 0; s < sectors && arrival < 0; ++s) {
+    // The fan triangle of sector s whose angle at c holds direction d, or -1.
+    auto find = [&](int s, Dir d) {
       for (int i = sector_begin(s); i < sector_end(s); ++i) {
         int x, y;
         ends(i, x, y);
-        if (contains(c, x, y, toward)) {
-          arrival = s;
+        if (contains(c, x, y, d)) return i;
+      }
+      return -1;
+    };
+    // The sector the path arrives through (the direction back to the root lies in it), and
+    // the fan triangle in it that holds the straight continuation, if any.
+    int arrival = 0;
+    while (arrival < sectors && find(arrival, toward) < 0) ++arrival;
+    CSPACE_ASSERT(arrival < sectors, "a corner is reached through one of its sectors");
+    const int ahead_at = find(arrival, ahead);
+    for (const int step : {-1, 1}) {
+      // Clockwise from the continuation (a right turn), or counter-clockwise (a left turn).
+      if (ahead_at < 0 || !(bends & (step < 0 ? 1 : 2))) continue;
+      const std::size_t mark = out.size();
+      bool hidden = false, nonempty = false;
+      for (int i = ahead_at;; i += step) {
+        int x, y;
+        ends(i, x, y);
+        if (i != ahead_at && contains(c, x, y, toward)) break;  // round to the root: not hidden
+        Pending p{m_.fan[static_cast<std::size_t>(i)], {y, 1}, {x, 1}};
+        bool keep = true;
+        if (i == ahead_at) {
+          keep = side(c, ahead, step < 0 ? x : y) != 0;  // the continuation's own triangle, cut at it
+          if (step < 0) p.left = ahead;
+          else p.right = ahead;
+        }
+        if (keep) {
+          nonempty = true;
+          out.push_back(p);
+        }
+        if (i == (step < 0 ? sector_begin(arrival) : sector_end(arrival) - 1)) {
+          hidden = true;  // reached the sector's boundary edge
           break;
         }
       }
-    }
-    CSPACE_ASSERT(arrival >= 0, "a corner is reached through one of its sectors");
-    for (int i = sector_begin(arrival); i < sector_end(arrival); ++i) {
-      int x, y;
-      ends(i, x, y);
-      if (contains(c, x, y, ahead)) {
-        ahead_at = i;
-        break;
-      }
-    }
-    bool any = false;
-    const int bends = ahead_at >= 0 ? turn_sides(c, r) : 0;
-    if (bends != 0) {
-      // Clockwise from the continuation (a right turn), or counter-clockwise (a left turn).
-      for (const int step : {-1, 1}) {
-        if (!(bends & (step < 0 ? 1 : 2))) continue;
-        const std::size_t mark = out ? out->size() : 0;
-        bool hidden = false, nonempty = false;
-        for (int i = ahead_at;; i += step) {
-          int x, y;
-          ends(i, x, y);
-          if (i != ahead_at && contains(c, x, y, toward)) break;  // round to the root: not hidden
-          const FanEntry e = m_.fan[static_cast<std::size_t>(i)];
-          const Dir cw{x, 1}, ccw{y, 1};
-          Pending p{e, ccw, cw};
-          bool keep = true;
-          if (i == ahead_at) {
-            keep = side(c, ahead, step < 0 ? x : y) != 0;  // the continuation's own triangle, cut at it
-            if (step < 0) p.left = ahead;
-            else p.right = ahead;
-          }
-          if (keep) {
-            nonempty = true;
-            if (out) out->push_back(p);
-          }
-          if (i == (step < 0 ? sector_begin(arrival) : sector_end(arrival) - 1)) {
-            hidden = true;  // reached the sector's boundary edge
-            break;
-          }
-        }
-        if (hidden && nonempty) any = true;
-        else if (out) out->resize(mark);
-      }
+      if (!(hidden && nonempty)) out.resize(mark);
     }
     if (open_ && sectors >= 2) {
       // Through the pinch into every other sector.
-      any = true;
-      for (int s = 0; s < sectors && out; ++s) {
+      for (int s = 0; s < sectors; ++s) {
         if (s == arrival) continue;
         for (int i = sector_begin(s); i < sector_end(s); ++i) {
           const FanEntry e = m_.fan[static_cast<std::size_t>(i)];
           const Triangle& tr = tri(e.tri);
-          out->push_back({e, {tr.v[prev(e.corner)], 1}, {tr.v[next(e.corner)], 1}});
+          out.push_back({e, {tr.v[prev(e.corner)], 1}, {tr.v[next(e.corner)], 1}});
         }
       }
     }
-    return any;
   }
 
   const Mesh& m_;
@@ -642,7 +623,6 @@ class Search {
   Scratch& s_;
   std::vector<int>& goal_tris_;    // the triangles holding the goal (the scratch's buffer)
   std::vector<Pending>& regions_;  // a corner's cones (the scratch's buffer)
-  double gx_ = 0, gy_ = 0;
   std::size_t expanded_ = 0, generated_ = 0;
 };
 

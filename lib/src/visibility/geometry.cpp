@@ -14,9 +14,10 @@ constexpr double kU = 1.1102230246251565e-16;  // unit roundoff, 2^-53
 
 }  // namespace
 
-Geometry::Geometry(const std::vector<Node>& base, const std::vector<Edge>& edges, const std::vector<Node>& extra)
+Geometry::Geometry(const std::vector<Node>& base, const std::vector<Edge>& edges, const std::vector<Node>& extra,
+                   bool closed_pinches)
     : base_(base), edges_(edges), extra_(extra), base_data_(base.data()), extra_data_(extra.data()),
-      base_count_(static_cast<int>(base.size())) {
+      base_count_(static_cast<int>(base.size())), closed_pinches_(closed_pinches) {
   // A static filter: with every |coordinate| <= m and every coordinate error <= err, each
   // difference is within e = 2 err + 4 u m of its exact value and at most 2 m + e in size, so
   // the determinant is within 4 e (2 m + e) + 8 u (2 m + e)² of the exact one.
@@ -111,16 +112,9 @@ bool Geometry::enters_exterior(int v, int toward) const {
 bool Geometry::crosses_pinch(int v, int a, int b) const {
   if (wedges_end(v) - wedges_begin(v) < 2) return false;
   int sides = 0;  // bit 0: a wedge on the left of a -> b, bit 1: one on the right
-  for (const Wedge* w = wedges_begin(v); w != wedges_end(v); ++w) {
-    const int s1 = orientation(a, b, w->prev), s2 = orientation(a, b, w->next);
-    int side = s1 != 0 ? s1 : s2;
-    if (side == 0) {
-      // A straight wedge along the line: the half-plane left of v -> prev, which is the right
-      // of a -> b when prev lies on a's side of v.
-      side = compare_xy(v, w->prev) == compare_xy(v, a) ? -1 : 1;
-    }
-    sides |= side > 0 ? 1 : 2;
-  }
+  auto side = [&](int p) { return orientation(a, b, p); };
+  auto ahead = [&](int p) { return compare_xy(v, p) != compare_xy(v, a); };  // not on a's side of v
+  for (const Wedge* w = wedges_begin(v); w != wedges_end(v); ++w) sides |= wedge_side(w->prev, w->next, side, ahead) > 0 ? 1 : 2;
   return sides == 3;
 }
 

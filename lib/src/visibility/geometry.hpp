@@ -19,7 +19,10 @@ using Edge = BoundaryEdge;
 /// Node ids 0..base.size()-1 are boundary vertices; ids from base.size() on are query points.
 class Geometry {
  public:
-  Geometry(const std::vector<Node>& base, const std::vector<Edge>& edges, const std::vector<Node>& extra);
+  /// `closed_pinches`: Pinches::closed, a segment through a pinch may not pass from one of its
+  /// free sectors into another (the sweep and the naive test both honour it).
+  Geometry(const std::vector<Node>& base, const std::vector<Edge>& edges, const std::vector<Node>& extra,
+           bool closed_pinches = false);
 
   int size() const { return static_cast<int>(base_.size() + extra_.size()); }
   int base_size() const { return static_cast<int>(base_.size()); }
@@ -80,9 +83,6 @@ class Geometry {
   bool enters_exterior(int v, int toward) const;
   /// True when some wedge at v is a convex corner of an obstacle (exterior angle < 180°).
   bool is_convex_corner(int v) const;
-  /// Closed pinches (Pinches::closed): a segment through a pinch may not pass from one of its
-  /// free sectors into another (sees the sweep and the naive test).
-  void set_closed_pinches(bool closed) { closed_pinches_ = closed; }
   bool closed_pinches() const { return closed_pinches_; }
   /// For v strictly inside the segment a-b, with neither direction from v into the exterior:
   /// do the two directions lie in different free sectors of v (wedges on both sides of the
@@ -118,7 +118,7 @@ class Geometry {
   const Node* base_data_;
   const Node* extra_data_;
   int base_count_;
-  bool closed_pinches_ = false;
+  bool closed_pinches_;
   double orientation_bound_;  // |double determinant - exact| is below this for any three nodes
   double coordinate_bound_;   // |double coordinate - exact| is below this for any node
 };

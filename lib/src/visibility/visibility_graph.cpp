@@ -84,7 +84,6 @@ struct VisibilityGraph::Impl {
   VisibilityMethod method = VisibilityMethod::sweep;
   Pinches pinches = Pinches::open;
   unsigned threads = 0;
-  std::vector<int> graph_vertex;  // node -> graph vertex, -1 when not in the graph
   std::vector<int> graph_node;    // graph vertex -> node
   // Closed pinches: a pinch is one graph vertex per free sector (consecutive ids), each with
   // the edges leaving it through its sector; graph vertex -> its sector (Geometry::sector_of),
@@ -109,14 +108,11 @@ void VisibilityGraph::Impl::find_edges() {
   const auto t0 = Clock::now();
   const std::vector<vis::Node> none;
   const std::vector<vis::Node>& nodes = this->nodes();
-  vis::Geometry g(nodes, boundary(), none);
-  g.set_closed_pinches(pinches == Pinches::closed);
+  const vis::Geometry g(nodes, boundary(), none, pinches == Pinches::closed);
   const int n = g.size();
   const bool reduced = method == VisibilityMethod::reduced;
-  graph_vertex.assign(static_cast<std::size_t>(n), -1);
   for (int v = 0; v < n; ++v) {
     if (!reduced || g.is_convex_corner(v)) {
-      graph_vertex[static_cast<std::size_t>(v)] = static_cast<int>(graph_node.size());
       graph_node.push_back(v);
     }
   }
@@ -221,7 +217,6 @@ void VisibilityGraph::Impl::split_pinches(const vis::Geometry& g) {
   rows = std::move(out);
   std::vector<int> nodes_of, sectors;
   for (std::size_t k = 0; k < count; ++k) {
-    graph_vertex[static_cast<std::size_t>(graph_node[k])] = static_cast<int>(first[k]);
     for (std::size_t c = 0; c < copies(k); ++c) {
       nodes_of.push_back(graph_node[k]);
       sectors.push_back(copies(k) > 1 ? static_cast<int>(c) : -1);
@@ -298,8 +293,7 @@ ShortestPath VisibilityGraph::shortest_path(const ExactPoint2& start, const Exac
   std::vector<vis::Arc> from_start;
   std::vector<double> to_goal(n, std::numeric_limits<double>::infinity());
   {
-    vis::Geometry g(m.nodes(), m.boundary(), extra);
-    g.set_closed_pinches(m.pinches == Pinches::closed);
+    const vis::Geometry g(m.nodes(), m.boundary(), extra, m.pinches == Pinches::closed);
     std::vector<char> visible(static_cast<std::size_t>(g.size()));
     const bool reduced = m.method == VisibilityMethod::reduced;
     for (const int from : {s_node, g_node}) {
@@ -366,26 +360,22 @@ ShortestPath VisibilityGraph::shortest_path(const ExactPoint2& start, const Exac
   result.status = PathStatus::found;
   // The reported length is the nearest double of the exact sum (the search's sum of rounded
   // edge lengths can be off in the last places).
-  std::vector<detail::RootTerm> lengths;
   auto node_of = [&](std::size_t v) -> const vis::Node& {
     return v < n ? *m.vertex_nodes[v] : extra[v - n];
   };
-  const vis::Node* previous = nullptr;
+  std::vector<const detail::ExactNode*> path;
   for (std::size_t v = t;; v = predecessor[v]) {
     // A start or goal at a vertex reaches it by an edge of length zero: list the point once.
     const vis::Node& here = node_of(v);
-    if (!previous || here.qx != previous->qx || here.qy != previous->qy) {
+    if (path.empty() || !detail::same_point(here, *path.back())) {
+      path.push_back(&here);
       result.points.push_back(approx(here));
-      if (previous) {
-        const mpq_class dx = here.qx - previous->qx, dy = here.qy - previous->qy;
-        lengths.push_back({1, dx * dx + dy * dy});
-      }
     }
-    previous = &here;
     if (v == s) break;
   }
+  std::reverse(path.begin(), path.end());
   std::reverse(result.points.begin(), result.points.end());
-  result.length = detail::nearest_root_sum(lengths);
+  result.length = detail::exact_length(path);
   return result;
 }
 
