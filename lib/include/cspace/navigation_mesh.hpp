@@ -40,7 +40,8 @@ struct NavigationMeshOptions {
 /// search's ordering, and the reported length is the double nearest the exact length of the
 /// path found, as VisibilityGraph's is. The result is the same shortest length as the
 /// visibility graph's for the same pinch model (tested against it on random and shipped
-/// scenes). Preparation is O(n log n) (the union and the triangulation); a query costs the
+/// scenes). Preparation is the union's O((n + k) log n) (k crossings of obstacle edges) plus the
+/// triangulation's O(n log n) expected; a query costs the
 /// triangles its search reaches, never a sweep over the whole map. Thread safety: a built mesh
 /// is immutable; shortest_path() may run on any number of threads at once.
 class CSPACE_EXPORT NavigationMesh {
