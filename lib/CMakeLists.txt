@@ -22,6 +22,7 @@ add_library(cspace_objects OBJECT
   src/core/text.cpp
   src/cspace/minkowski.cpp
   src/cspace/overlap.cpp
+  src/cspace/rectilinear.cpp
   src/cspace/region.cpp
   src/geometry/cgal_convert.cpp
   src/geometry/polygon.cpp

@@ -45,6 +45,7 @@ add_executable(cspace_internal_tests
   internal/test_bug_walker.cpp
   internal/test_collision_oracle.cpp
   internal/test_node.cpp
+  internal/test_rectilinear.cpp
   internal/test_rounding.cpp
   internal/test_visibility_oracle.cpp
 )

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // Exact nodes and the exact stages of the orientation and order predicates.
 #include "boundary/node.hpp"
+#include "detail/assert.hpp"
 #include "detail/rational.hpp"
 
 #include <algorithm>
@@ -82,10 +83,14 @@ int expansion_orientation(const ExactNode& a, const ExactNode& b, const ExactNod
   return top > 0 ? 1 : (top < 0 ? -1 : 0);
 }
 
-int integer_orientation(const ExactNode& a, const ExactNode& b, const ExactNode& c) {
+int integer_orientation(const ExactNode& na, const ExactNode& nb, const ExactNode& nc) {
   // With x = X / D: the determinant times Da² Db Dc (> 0) is
   // (Xb Da − Xa Db)(Yc Da − Ya Dc) − (Yb Da − Ya Db)(Xc Da − Xa Dc). Buffers per thread, so no
   // allocation once they have grown.
+  thread_local ExactNode scratch[3];
+  const ExactNode& a = with_rationals(na, scratch[0]);
+  const ExactNode& b = with_rationals(nb, scratch[1]);
+  const ExactNode& c = with_rationals(nc, scratch[2]);
   thread_local mpz_class u, v, w, t;
   mpz_mul(u.get_mpz_t(), b.X.get_mpz_t(), a.D.get_mpz_t());
   mpz_submul(u.get_mpz_t(), a.X.get_mpz_t(), b.D.get_mpz_t());
@@ -107,9 +112,30 @@ bool usable_double(double v, const mpq_class& exact) {
 }  // namespace
 
 ExactNode make_node(const CPoint& p) {
+  // A coordinate whose interval is one double is that double: no exact value to compute (for a
+  // lazy point that would build its exact copy) and no rationals.
+  const auto& approx = CGAL::approx(p);
+  const double x = approx.x().inf() + 0.0, y = approx.y().inf() + 0.0;  // + 0.0: no -0 from an interval's bound
+  auto usable = [](double v) { return v == 0 || std::fabs(v) >= 1e-100; };
+  if (x == approx.x().sup() && y == approx.y().sup() && usable(x) && usable(y)) {
+    ExactNode n;
+    n.exact = p;
+    n.x = x;
+    n.y = y;
+    n.err = 0.0;
+    n.doubles_exact = true;
+    return n;
+  }
   ExactNode n = make_node(CGAL::exact(p.x()), CGAL::exact(p.y()));
   n.exact = p;
   return n;
+}
+
+const ExactNode& with_rationals(const ExactNode& n, ExactNode& scratch) {
+  if (n.rationals) return n;
+  CSPACE_ASSERT(n.doubles_exact, "a node without rationals has exact doubles");
+  scratch = make_node(mpq_class(n.x), mpq_class(n.y));  // `exact` is not read by the predicates here
+  return scratch;
 }
 
 ExactNode make_node(const mpq_class& x, const mpq_class& y) {
@@ -124,6 +150,7 @@ ExactNode make_node(const mpq_class& x, const mpq_class& y) {
   mpz_lcm(n.D.get_mpz_t(), n.qx.get_den_mpz_t(), n.qy.get_den_mpz_t());
   n.X = n.qx.get_num() * (n.D / n.qx.get_den());
   n.Y = n.qy.get_num() * (n.D / n.qy.get_den());
+  n.rationals = true;
   return n;
 }
 
@@ -137,9 +164,12 @@ int exact_compare_xy(const ExactNode& a, const ExactNode& b) {
     if (a.x != b.x) return a.x < b.x ? -1 : 1;
     return a.y < b.y ? -1 : (a.y > b.y ? 1 : 0);
   }
-  const int cx = cmp(a.qx, b.qx);
+  thread_local ExactNode scratch[2];
+  const ExactNode& ra = with_rationals(a, scratch[0]);
+  const ExactNode& rb = with_rationals(b, scratch[1]);
+  const int cx = cmp(ra.qx, rb.qx);
   if (cx != 0) return cx < 0 ? -1 : 1;
-  const int cy = cmp(a.qy, b.qy);
+  const int cy = cmp(ra.qy, rb.qy);
   return cy < 0 ? -1 : (cy > 0 ? 1 : 0);
 }
 
@@ -150,10 +180,13 @@ void exact_delta(const ExactNode& a, const ExactNode& b, double& dx, double& dy)
   dx = a.x - b.x;
   dy = a.y - b.y;
   if (a.err + b.err <= 0x1p-45 * std::max(std::fabs(dx), std::fabs(dy))) return;
+  thread_local ExactNode scratch[2];
+  const ExactNode& ra = with_rationals(a, scratch[0]);
+  const ExactNode& rb = with_rationals(b, scratch[1]);
   thread_local mpq_class d;
-  d = a.qx - b.qx;
+  d = ra.qx - rb.qx;
   dx = nearest_double(d);
-  d = a.qy - b.qy;
+  d = ra.qy - rb.qy;
   dy = nearest_double(d);
 }
 

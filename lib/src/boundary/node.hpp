@@ -25,9 +25,16 @@ struct ExactNode {
   /// The doubles are the exact coordinates and large enough (0 or ≥ 1e-100 in magnitude) that
   /// the error-free products of their differences cannot underflow.
   bool doubles_exact = false;
+  /// qx, qy, X, Y and D are set. Nodes whose doubles are exact may leave them unset (no GMP
+  /// numbers to allocate: most nodes of maps with integer or binary-fraction coordinates); the
+  /// exact stages below then compute them from the doubles when they need them.
+  bool rationals = false;
 };
 
-/// The node of an exact point.
+/// `n` when its rationals are set, else `scratch` filled with n's values and rationals.
+const ExactNode& with_rationals(const ExactNode& n, ExactNode& scratch);
+
+/// The node of an exact point; without rationals when its coordinates are doubles exactly.
 ExactNode make_node(const CPoint& p);
 /// The node of the point (x, y) (reduced fractions) without its CGAL point (`exact` is left at
 /// the origin): for code that needs only the predicates here, without CGAL's costs.
@@ -60,7 +67,10 @@ inline bool small_halves(const ExactNode& n) {
 
 /// Are a and b the same point? (Exact: the doubles when both are exact, else the rationals.)
 inline bool same_point(const ExactNode& a, const ExactNode& b) {
-  return a.doubles_exact && b.doubles_exact ? a.x == b.x && a.y == b.y : a.qx == b.qx && a.qy == b.qy;
+  // A point that is a usable double differs from one that is not; two that are not have their
+  // rationals.
+  if (a.doubles_exact || b.doubles_exact) return a.doubles_exact == b.doubles_exact && a.x == b.x && a.y == b.y;
+  return a.qx == b.qx && a.qy == b.qy;
 }
 
 /// The length of the polyline through `points`: the double nearest the exact sum of its

@@ -45,6 +45,12 @@ struct CSpace {
 /// The C-space of `robot` (no vertices: a point) at `theta_degrees` in a scene with bounds or
 /// enclosures (InvalidArgument otherwise, or for an invalid robot).
 CSpace build_cspace(const Scene& scene, const Polygon& robot, double theta_degrees);
+/// `workspace` minus the union of `blocked`, when the workspace is one axis-aligned rectangle,
+/// every polygon of `blocked` is one too, and the rectangles' distinct
+/// coordinates make a compressed grid of at most 256 (n + 64) cells (2^26 at most): the covered
+/// cells counted by a difference array and the free cells' outline traced, O(n log n + cells),
+/// in the form CGAL's Boolean operations give. Nothing when the input does not qualify.
+std::optional<Region> box_minus_rectangles(const Region& workspace, const std::vector<Region>& blocked);
 /// The sum of two oriented polygons with holes by the given method.
 Region minkowski_sum_exact(const CPolygonWithHoles& a, const CPolygonWithHoles& b,
                            MinkowskiMethod method);

@@ -74,8 +74,14 @@ int Geometry::exact_orientation_of(int i, int j, int k, const XY& a, const XY& b
   const Node& na = node(i);
   const Node& nb = node(j);
   const Node& nc = node(k);
-  if (same_x && na.qx == nb.qx && nb.qx == nc.qx) return 0;
-  if (same_y && na.qy == nb.qy && nb.qy == nc.qy) return 0;
+  if (same_x || same_y) {
+    thread_local ExactNode scratch[3];
+    const ExactNode& ra = with_rationals(na, scratch[0]);
+    const ExactNode& rb = with_rationals(nb, scratch[1]);
+    const ExactNode& rc = with_rationals(nc, scratch[2]);
+    if (same_x && ra.qx == rb.qx && rb.qx == rc.qx) return 0;
+    if (same_y && ra.qy == rb.qy && rb.qy == rc.qy) return 0;
+  }
   return exact_orientation(na, nb, nc);
 }
 

@@ -1,0 +1,137 @@
+// SPDX-License-Identifier: MIT
+// The free space of a box minus rectangles by the compressed grid (box_minus_rectangles) against
+// CGAL's Boolean operations (a sweep over an arrangement: no code shared with cell counting):
+// the same point set, the same polygons with holes, the same corners with the same wedges.
+#include "boundary/boundary.hpp"
+#include "detail/cobstacle.hpp"
+#include "detail/region_impl.hpp"
+
+#include <cspace/region.hpp>
+
+#include <gtest/gtest.h>
+
+#include <set>
+#include <random>
+#include <string>
+#include <tuple>
+
+namespace cspace::detail {
+namespace {
+
+Polygon rect(const Decimal& x, const Decimal& y, const Decimal& w, const Decimal& h) { return make_rectangle(x, y, w, h); }
+
+// The corners of a region's boundary (nodes where it turns) with the directions of their wedges'
+// rays, as text: what the path engines read from the boundary.
+std::multiset<std::string> corners(const Region& free) {
+  const Boundary b(free);
+  std::multiset<std::string> out;
+  for (const BoundaryNode& n : b.nodes()) {
+    for (std::size_t w = 0; w < n.wedges.size(); ++w) {
+      if (n.turns[w] == 0) continue;
+      const auto dir = [&](int other) {
+        const CPoint& o = b.node(other).exact;
+        return std::to_string(CGAL::sign(o.x() - n.exact.x())) + std::to_string(CGAL::sign(o.y() - n.exact.y()));
+      };
+      out.insert(std::to_string(n.x) + "," + std::to_string(n.y) + ":" + dir(n.wedges[w].first) + dir(n.wedges[w].second));
+    }
+  }
+  return out;
+}
+
+// Per polygon (in a canonical order) its number of holes and its corner count.
+std::multiset<std::pair<std::size_t, std::size_t>> shapes(const Region& r) {
+  std::multiset<std::pair<std::size_t, std::size_t>> out;
+  for (const CPolygonWithHoles& p : r.impl().polygons) {
+    std::size_t turning = 0;
+    auto count = [&](const CPolygon& ring) {
+      for (std::size_t k = 0; k < ring.size(); ++k) {
+        const CPoint& a = ring[(k + ring.size() - 1) % ring.size()];
+        const CPoint& b = ring[k];
+        const CPoint& c = ring[(k + 1) % ring.size()];
+        if (CGAL::orientation(a, b, c) != CGAL::COLLINEAR) ++turning;
+      }
+    };
+    count(p.outer_boundary());
+    for (auto h = p.holes_begin(); h != p.holes_end(); ++h) count(*h);
+    out.emplace(p.number_of_holes(), turning);
+  }
+  return out;
+}
+
+void expect_same(const std::array<FT, 4>& box, const std::vector<Region>& blocked, const std::string& what) {
+  SCOPED_TRACE(what);
+  const auto& [x0, y0, x1, y1] = box;
+  std::vector<CPoint> corners_of_box{{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}};
+  const Region frame = make_region({CPolygonWithHoles(CPolygon(corners_of_box.begin(), corners_of_box.end()))});
+  const std::optional<Region> fast = box_minus_rectangles(frame, blocked);
+  ASSERT_TRUE(fast.has_value());
+  const Region oracle = frame.subtracted(Region::union_of(blocked));
+  EXPECT_EQ(fast->components(), oracle.components());
+  EXPECT_TRUE(fast->subtracted(oracle).empty());
+  EXPECT_TRUE(oracle.subtracted(*fast).empty());
+  EXPECT_EQ(shapes(*fast), shapes(oracle));
+  EXPECT_EQ(corners(*fast), corners(oracle));
+}
+
+TEST(BoxMinusRectangles, RandomBlockedCellGrids) {
+  // Cells blocked at random (many diagonal contacts: pinches of one face and of two), runs of a
+  // row merged as cspace-convert merges them, some rectangles sticking out of the box.
+  std::mt19937_64 rng(11);
+  for (int trial = 0; trial < 150; ++trial) {
+    const int w = 3 + static_cast<int>(rng() % 9), h = 3 + static_cast<int>(rng() % 9);
+    const double p = 0.2 + 0.1 * static_cast<double>(rng() % 5);
+    std::bernoulli_distribution blocked_cell(p);
+    std::vector<Region> blocked;
+    for (int y = 0; y < h; ++y) {
+      for (int x = 0; x < w;) {
+        if (!blocked_cell(rng)) {
+          ++x;
+          continue;
+        }
+        int run = 1;
+        while (x + run < w && blocked_cell(rng)) ++run;
+        blocked.emplace_back(rect(Decimal(x), Decimal(y), Decimal(run), Decimal(1)));
+        x += run;
+      }
+    }
+    if (trial % 5 == 0) blocked.emplace_back(rect(Decimal(-2), Decimal(1), Decimal(3), Decimal(1)));
+    if (blocked.empty()) continue;
+    expect_same({FT(0), FT(0), FT(w), FT(h)}, blocked, "grid trial " + std::to_string(trial));
+  }
+}
+
+TEST(BoxMinusRectangles, RandomOverlappingRectanglesWithDecimals) {
+  // Overlapping, nested, touching and repeated rectangles at coordinates in tenths (not doubles).
+  std::mt19937_64 rng(5);
+  for (int trial = 0; trial < 120; ++trial) {
+    std::vector<Region> blocked;
+    const int n = 1 + static_cast<int>(rng() % 12);
+    for (int i = 0; i < n; ++i) {
+      const auto tenth = [&](int lo, int span) { return Decimal::parse(std::to_string(lo + static_cast<int>(rng() % static_cast<unsigned>(span))) + "e-1"); };
+      blocked.emplace_back(rect(tenth(-5, 60), tenth(-5, 60), tenth(1, 30), tenth(1, 30)));
+      if (rng() % 6 == 0) blocked.push_back(blocked.back());
+    }
+    expect_same({FT(0), FT(0), FT(5), FT(5)}, blocked, "rectangles trial " + std::to_string(trial));
+  }
+}
+
+TEST(BoxMinusRectangles, DeclinesWhatItCannotDo) {
+  // A triangle, and rectangles with all-distinct coordinates beyond the cell limit.
+  // Not a rectangle as the workspace: a triangle.
+  EXPECT_FALSE(box_minus_rectangles(Region(Polygon{{{Decimal(0), Decimal(0)}, {Decimal(9), Decimal(0)}, {Decimal(0), Decimal(9)}}}),
+                                    {Region(rect(1, 1, 1, 1))})
+                   .has_value());
+  std::vector<Region> triangle{Region(Polygon{{{Decimal(1), Decimal(1)}, {Decimal(2), Decimal(1)}, {Decimal(1), Decimal(2)}}})};
+  EXPECT_FALSE(box_minus_rectangles(Region(rect(0, 0, 10, 10)), triangle).has_value());
+  std::vector<Region> spread;
+  for (int i = 0; i < 2000; ++i) spread.emplace_back(rect(Decimal(i), Decimal(i), Decimal::parse("0.5"), Decimal::parse("0.5")));
+  EXPECT_FALSE(box_minus_rectangles(Region(rect(0, 0, 3000, 3000)), spread).has_value());
+  // Everything covered: the empty region.
+  std::vector<Region> all{Region(rect(Decimal(-1), Decimal(-1), Decimal(12), Decimal(12)))};
+  const auto none = box_minus_rectangles(Region(rect(0, 0, 10, 10)), all);
+  ASSERT_TRUE(none.has_value());
+  EXPECT_TRUE(none->empty());
+}
+
+}  // namespace
+}  // namespace cspace::detail
