@@ -7,6 +7,7 @@
 #include "detail/region_impl.hpp"
 
 #include <cspace/region.hpp>
+#include <cspace/scene.hpp>
 
 #include <gtest/gtest.h>
 
@@ -58,14 +59,28 @@ std::multiset<std::pair<std::size_t, std::size_t>> shapes(const Region& r) {
   return out;
 }
 
-void expect_same(const std::array<FT, 4>& box, const std::vector<Region>& blocked, const std::string& what) {
+// Both front ends (C-obstacle regions; a scene's decimals, with the box as bounds and, every
+// other time, as an enclosure too) against CGAL's Boolean operations.
+void expect_same(const std::array<int, 4>& box, const std::vector<Polygon>& rects, const std::string& what) {
   SCOPED_TRACE(what);
   const auto& [x0, y0, x1, y1] = box;
-  std::vector<CPoint> corners_of_box{{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}};
-  const Region frame = make_region({CPolygonWithHoles(CPolygon(corners_of_box.begin(), corners_of_box.end()))});
+  const Polygon frame_polygon = rect(x0, y0, x1 - x0, y1 - y0);
+  const Region frame(frame_polygon);
+  std::vector<Region> blocked;
+  Scene scene;
+  scene.bounds = ExactBox2{{Decimal(x0), Decimal(y0)}, {Decimal(x1), Decimal(y1)}};
+  if (rects.size() % 2 == 0) scene.enclosures.push_back(frame_polygon);
+  for (std::size_t i = 0; i < rects.size(); ++i) {
+    blocked.emplace_back(rects[i]);
+    scene.obstacles.push_back({"r" + std::to_string(i), PolygonWithHoles{rects[i], {}}});
+  }
+  const Region oracle = frame.subtracted(Region::union_of(blocked));
+  const std::optional<Region> from_scene = box_minus_rectangles(scene);
+  ASSERT_TRUE(from_scene.has_value());
+  EXPECT_EQ(shapes(*from_scene), shapes(oracle));
+  EXPECT_EQ(corners(*from_scene), corners(oracle));
   const std::optional<Region> fast = box_minus_rectangles(frame, blocked);
   ASSERT_TRUE(fast.has_value());
-  const Region oracle = frame.subtracted(Region::union_of(blocked));
   EXPECT_EQ(fast->components(), oracle.components());
   EXPECT_TRUE(fast->subtracted(oracle).empty());
   EXPECT_TRUE(oracle.subtracted(*fast).empty());
@@ -81,7 +96,7 @@ TEST(BoxMinusRectangles, RandomBlockedCellGrids) {
     const int w = 3 + static_cast<int>(rng() % 9), h = 3 + static_cast<int>(rng() % 9);
     const double p = 0.2 + 0.1 * static_cast<double>(rng() % 5);
     std::bernoulli_distribution blocked_cell(p);
-    std::vector<Region> blocked;
+    std::vector<Polygon> blocked;
     for (int y = 0; y < h; ++y) {
       for (int x = 0; x < w;) {
         if (!blocked_cell(rng)) {
@@ -90,13 +105,13 @@ TEST(BoxMinusRectangles, RandomBlockedCellGrids) {
         }
         int run = 1;
         while (x + run < w && blocked_cell(rng)) ++run;
-        blocked.emplace_back(rect(Decimal(x), Decimal(y), Decimal(run), Decimal(1)));
+        blocked.push_back(rect(Decimal(x), Decimal(y), Decimal(run), Decimal(1)));
         x += run;
       }
     }
-    if (trial % 5 == 0) blocked.emplace_back(rect(Decimal(-2), Decimal(1), Decimal(3), Decimal(1)));
+    if (trial % 5 == 0) blocked.push_back(rect(Decimal(-2), Decimal(1), Decimal(3), Decimal(1)));
     if (blocked.empty()) continue;
-    expect_same({FT(0), FT(0), FT(w), FT(h)}, blocked, "grid trial " + std::to_string(trial));
+    expect_same({0, 0, w, h}, blocked, "grid trial " + std::to_string(trial));
   }
 }
 
@@ -104,14 +119,14 @@ TEST(BoxMinusRectangles, RandomOverlappingRectanglesWithDecimals) {
   // Overlapping, nested, touching and repeated rectangles at coordinates in tenths (not doubles).
   std::mt19937_64 rng(5);
   for (int trial = 0; trial < 120; ++trial) {
-    std::vector<Region> blocked;
+    std::vector<Polygon> blocked;
     const int n = 1 + static_cast<int>(rng() % 12);
     for (int i = 0; i < n; ++i) {
       const auto tenth = [&](int lo, int span) { return Decimal::parse(std::to_string(lo + static_cast<int>(rng() % static_cast<unsigned>(span))) + "e-1"); };
-      blocked.emplace_back(rect(tenth(-5, 60), tenth(-5, 60), tenth(1, 30), tenth(1, 30)));
+      blocked.push_back(rect(tenth(-5, 60), tenth(-5, 60), tenth(1, 30), tenth(1, 30)));
       if (rng() % 6 == 0) blocked.push_back(blocked.back());
     }
-    expect_same({FT(0), FT(0), FT(5), FT(5)}, blocked, "rectangles trial " + std::to_string(trial));
+    expect_same({0, 0, 5, 5}, blocked, "rectangles trial " + std::to_string(trial));
   }
 }
 
@@ -126,6 +141,15 @@ TEST(BoxMinusRectangles, DeclinesWhatItCannotDo) {
   std::vector<Region> spread;
   for (int i = 0; i < 2000; ++i) spread.emplace_back(rect(Decimal(i), Decimal(i), Decimal::parse("0.5"), Decimal::parse("0.5")));
   EXPECT_FALSE(box_minus_rectangles(Region(rect(0, 0, 3000, 3000)), spread).has_value());
+  // A scene with a triangle, or with two enclosures: the general operations.
+  Scene scene;
+  scene.bounds = ExactBox2{{Decimal(0), Decimal(0)}, {Decimal(10), Decimal(10)}};
+  scene.obstacles.push_back({"t", PolygonWithHoles{Polygon{{{Decimal(1), Decimal(1)}, {Decimal(2), Decimal(1)}, {Decimal(1), Decimal(2)}}}, {}}});
+  EXPECT_FALSE(box_minus_rectangles(scene).has_value());
+  scene.obstacles = {{"r", PolygonWithHoles{rect(1, 1, 1, 1), {}}}};
+  EXPECT_TRUE(box_minus_rectangles(scene).has_value());
+  scene.enclosures = {rect(0, 0, 4, 4), rect(5, 5, 4, 4)};
+  EXPECT_FALSE(box_minus_rectangles(scene).has_value());
   // Everything covered: the empty region.
   std::vector<Region> all{Region(rect(Decimal(-1), Decimal(-1), Decimal(12), Decimal(12)))};
   const auto none = box_minus_rectangles(Region(rect(0, 0, 10, 10)), all);

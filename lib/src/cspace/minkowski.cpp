@@ -290,7 +290,7 @@ std::optional<Region> box_with_disjoint_holes(const CPolygon& box, const std::ve
 
 namespace detail {
 
-CSpace build_cspace(const Scene& scene, const Polygon& robot, double theta_degrees) {
+CSpace build_cspace(const Scene& scene, const Polygon& robot, double theta_degrees, bool blocked) {
   if (!scene.bounds && scene.enclosures.empty()) {
     throw InvalidArgument("free space needs bounds or enclosures: without them it is unbounded");
   }
@@ -323,6 +323,12 @@ CSpace build_cspace(const Scene& scene, const Polygon& robot, double theta_degre
     const Region enclosed = Region::union_of(inside);
     out.enclosed = enclosed;
     workspace = workspace ? workspace->intersected(enclosed) : enclosed;
+  }
+  if (!blocked && reflected.is_empty()) {
+    if (auto quick = box_minus_rectangles(scene)) {
+      out.free = std::move(*quick);
+      return out;
+    }
   }
   out.blocked.reserve(scene.obstacles.size());
   for (const Obstacle& o : scene.obstacles) {
@@ -362,7 +368,7 @@ bool CSpace::in_workspace(const CPoint& p) const {
 }  // namespace detail
 
 Region free_space(const Scene& scene, const Polygon& robot, double theta_degrees) {
-  return detail::build_cspace(scene, robot, theta_degrees).free;
+  return detail::build_cspace(scene, robot, theta_degrees, false).free;
 }
 
 Region cobstacle(const PolygonWithHoles& obstacle, const Polygon& robot, double theta_degrees) {

@@ -28,49 +28,63 @@ std::optional<std::array<FT, 4>> as_rectangle(const CPolygonWithHoles& p) {
 }
 
 // Sorted distinct values.
-std::vector<FT> distinct(std::vector<FT> values) {
+template <class T>
+std::vector<T> distinct(std::vector<T> values) {
   std::sort(values.begin(), values.end());
   values.erase(std::unique(values.begin(), values.end()), values.end());
   return values;
 }
 
-int index_of(const std::vector<FT>& sorted, const FT& v) {
+template <class T>
+int index_of(const std::vector<T>& sorted, const T& v) {
   return static_cast<int>(std::lower_bound(sorted.begin(), sorted.end(), v) - sorted.begin());
 }
 
-}  // namespace
-
-std::optional<Region> box_minus_rectangles(const Region& workspace, const std::vector<Region>& blocked) {
-  if (workspace.impl().polygons.size() != 1) return std::nullopt;
-  const std::optional<std::array<FT, 4>> box = as_rectangle(workspace.impl().polygons[0]);
-  if (!box) return std::nullopt;
-  const auto& [bx0, by0, bx1, by1] = *box;
-  std::vector<std::array<FT, 4>> rects;
-  for (const Region& r : blocked) {
-    for (const CPolygonWithHoles& p : r.impl().polygons) {
-      auto rect = as_rectangle(p);
-      if (!rect) return std::nullopt;
-      // Clipped to the box; a rectangle meeting the box in no area blocks nothing (the
-      // difference is regularised).
-      auto& [x0, y0, x1, y1] = *rect;
-      x0 = CGAL::max(x0, bx0), y0 = CGAL::max(y0, by0);
-      x1 = CGAL::min(x1, bx1), y1 = CGAL::min(y1, by1);
-      if (x0 < x1 && y0 < y1) rects.push_back(*rect);
-    }
-  }
-  std::vector<FT> xs{bx0, bx1}, ys{by0, by1};
+// Rectangles {x0, y0, x1, y1} (already clipped to the box, each with area) as index ranges of
+// the compressed grid of their and the box's coordinates; the grid's coordinates in xs, ys.
+// Nothing when the grid would have more than 256 (n + 64) cells (2^26 at most): linear in the
+// rectangles for maps made of cells (a grid map's runs), up to quadratic for rectangles with
+// distinct coordinates, which are left to the general Boolean operations.
+template <class T>
+std::optional<std::vector<std::array<int, 4>>> compress(const std::array<T, 4>& box, const std::vector<std::array<T, 4>>& rects,
+                                                        std::vector<T>& xs, std::vector<T>& ys) {
+  xs = {box[0], box[2]};
+  ys = {box[1], box[3]};
   for (const auto& [x0, y0, x1, y1] : rects) {
     xs.push_back(x0), xs.push_back(x1);
     ys.push_back(y0), ys.push_back(y1);
   }
   xs = distinct(std::move(xs));
   ys = distinct(std::move(ys));
-  // Cells of the compressed grid: linear in the rectangles for maps made of cells (a grid map's
-  // runs), up to quadratic for rectangles with distinct coordinates, which are left to the
-  // general Boolean operations.
   const std::int64_t W = static_cast<std::int64_t>(xs.size()) - 1, H = static_cast<std::int64_t>(ys.size()) - 1;
   const std::int64_t limit = std::min<std::int64_t>(std::int64_t{1} << 26, 256 * (static_cast<std::int64_t>(rects.size()) + 64));
   if (W * H > limit) return std::nullopt;
+  std::vector<std::array<int, 4>> out;
+  out.reserve(rects.size());
+  for (const auto& [x0, y0, x1, y1] : rects) out.push_back({index_of(xs, x0), index_of(ys, y0), index_of(xs, x1), index_of(ys, y1)});
+  return out;
+}
+
+// The exact box of a scene polygon that is an axis-aligned rectangle (four vertices, edges along
+// the axes), compared as decimals; nothing otherwise.
+std::optional<std::array<Decimal, 4>> decimal_rectangle(const Polygon& p) {
+  const auto& v = p.vertices;
+  if (v.size() != 4) return std::nullopt;
+  for (std::size_t k = 0; k < 4; ++k) {
+    const ExactPoint2& a = v[k];
+    const ExactPoint2& b = v[(k + 1) % 4];
+    if ((a.x == b.x) == (a.y == b.y)) return std::nullopt;  // along exactly one axis
+  }
+  const Decimal x0 = std::min(v[0].x, v[2].x), x1 = std::max(v[0].x, v[2].x);
+  const Decimal y0 = std::min(v[0].y, v[2].y), y1 = std::max(v[0].y, v[2].y);
+  if (!(x0 < x1 && y0 < y1)) return std::nullopt;
+  return std::array<Decimal, 4>{x0, y0, x1, y1};
+}
+
+// The free cells' outline of the compressed grid with sorted distinct coordinates xs, ys (the box
+// from the first to the last) and rectangles given as index ranges [i0, i1) x [j0, j1).
+Region trace_free_cells(const std::vector<FT>& xs, const std::vector<FT>& ys, const std::vector<std::array<int, 4>>& rects) {
+  const std::int64_t W = static_cast<std::int64_t>(xs.size()) - 1, H = static_cast<std::int64_t>(ys.size()) - 1;
   const int w = static_cast<int>(W), h = static_cast<int>(H);
   auto cell = [w](int i, int j) { return static_cast<std::size_t>(j) * static_cast<std::size_t>(w) + static_cast<std::size_t>(i); };
 
@@ -82,8 +96,7 @@ std::optional<Region> box_minus_rectangles(const Region& workspace, const std::v
   {
     std::vector<std::int32_t> diff(static_cast<std::size_t>((W + 1) * (H + 1)), 0);
     auto at = [w](int i, int j) { return static_cast<std::size_t>(j) * static_cast<std::size_t>(w + 1) + static_cast<std::size_t>(i); };
-    for (const auto& [x0, y0, x1, y1] : rects) {
-      const int i0 = index_of(xs, x0), i1 = index_of(xs, x1), j0 = index_of(ys, y0), j1 = index_of(ys, y1);
+    for (const auto& [i0, j0, i1, j1] : rects) {
       ++diff[at(i0, j0)], --diff[at(i1, j0)], --diff[at(i0, j1)], ++diff[at(i1, j1)];
     }
     for (int j = 0; j < h; ++j) {
@@ -192,6 +205,69 @@ std::optional<Region> box_minus_rectangles(const Region& workspace, const std::v
                           holes[static_cast<std::size_t>(f)].end());
   }
   return make_region(std::move(polygons));
+}
+
+}  // namespace
+
+std::optional<Region> box_minus_rectangles(const Region& workspace, const std::vector<Region>& blocked) {
+  if (workspace.impl().polygons.size() != 1) return std::nullopt;
+  const std::optional<std::array<FT, 4>> box = as_rectangle(workspace.impl().polygons[0]);
+  if (!box) return std::nullopt;
+  const auto& [bx0, by0, bx1, by1] = *box;
+  std::vector<std::array<FT, 4>> rects;
+  for (const Region& r : blocked) {
+    for (const CPolygonWithHoles& p : r.impl().polygons) {
+      auto rect = as_rectangle(p);
+      if (!rect) return std::nullopt;
+      // Clipped to the box; a rectangle meeting the box in no area blocks nothing (the
+      // difference is regularised).
+      auto& [x0, y0, x1, y1] = *rect;
+      x0 = CGAL::max(x0, bx0), y0 = CGAL::max(y0, by0);
+      x1 = CGAL::min(x1, bx1), y1 = CGAL::min(y1, by1);
+      if (x0 < x1 && y0 < y1) rects.push_back(*rect);
+    }
+  }
+  std::vector<FT> xs, ys;
+  const auto cells = compress(*box, rects, xs, ys);
+  if (!cells) return std::nullopt;
+  return trace_free_cells(xs, ys, *cells);
+}
+
+std::optional<Region> box_minus_rectangles(const Scene& scene) {
+  // The workspace as a decimal box: the bounds, an enclosure that is a rectangle, or both.
+  if (scene.enclosures.size() > 1 || (!scene.bounds && scene.enclosures.empty())) return std::nullopt;
+  std::optional<std::array<Decimal, 4>> box;
+  if (scene.bounds) box = std::array<Decimal, 4>{scene.bounds->min.x, scene.bounds->min.y, scene.bounds->max.x, scene.bounds->max.y};
+  if (!scene.enclosures.empty()) {
+    const auto e = decimal_rectangle(scene.enclosures[0]);
+    if (!e) return std::nullopt;
+    box = box ? std::array<Decimal, 4>{std::max((*box)[0], (*e)[0]), std::max((*box)[1], (*e)[1]), std::min((*box)[2], (*e)[2]),
+                                       std::min((*box)[3], (*e)[3])}
+              : *e;
+  }
+  const auto& [bx0, by0, bx1, by1] = *box;
+  if (!(bx0 < bx1 && by0 < by1)) return std::nullopt;
+  std::vector<std::array<Decimal, 4>> rects;
+  rects.reserve(scene.obstacles.size());
+  for (const Obstacle& o : scene.obstacles) {
+    if (!o.shape.holes.empty()) return std::nullopt;
+    auto rect = decimal_rectangle(o.shape.outer);
+    if (!rect) return std::nullopt;
+    auto& [x0, y0, x1, y1] = *rect;
+    x0 = std::max(x0, bx0), y0 = std::max(y0, by0);
+    x1 = std::min(x1, bx1), y1 = std::min(y1, by1);
+    if (x0 < x1 && y0 < y1) rects.push_back(*rect);
+  }
+  std::vector<Decimal> dx, dy;
+  const auto cells = compress(*box, rects, dx, dy);
+  if (!cells) return std::nullopt;
+  // Exact numbers for the distinct coordinates only.
+  std::vector<FT> xs, ys;
+  xs.reserve(dx.size());
+  ys.reserve(dy.size());
+  for (const Decimal& d : dx) xs.push_back(to_ft(d));
+  for (const Decimal& d : dy) ys.push_back(to_ft(d));
+  return trace_free_cells(xs, ys, *cells);
 }
 
 }  // namespace cspace::detail

@@ -43,14 +43,19 @@ struct CSpace {
   bool in_workspace(const CPoint& p) const;
 };
 /// The C-space of `robot` (no vertices: a point) at `theta_degrees` in a scene with bounds or
-/// enclosures (InvalidArgument otherwise, or for an invalid robot).
-CSpace build_cspace(const Scene& scene, const Polygon& robot, double theta_degrees);
+/// enclosures (InvalidArgument otherwise, or for an invalid robot). With `blocked` false, a
+/// point's `blocked` may be left empty (when the free space is found without them).
+CSpace build_cspace(const Scene& scene, const Polygon& robot, double theta_degrees, bool blocked = true);
 /// `workspace` minus the union of `blocked`, when the workspace is one axis-aligned rectangle,
 /// every polygon of `blocked` is one too, and the rectangles' distinct
 /// coordinates make a compressed grid of at most 256 (n + 64) cells (2^26 at most): the covered
 /// cells counted by a difference array and the free cells' outline traced, O(n log n + cells),
 /// in the form CGAL's Boolean operations give. Nothing when the input does not qualify.
 std::optional<Region> box_minus_rectangles(const Region& workspace, const std::vector<Region>& blocked);
+/// The same for a point in a scene whose workspace (bounds and at most one enclosure) is a
+/// rectangle and whose obstacles are rectangles, read from the decimals: no exact polygon is
+/// built for the obstacles, only exact numbers for their distinct coordinates.
+std::optional<Region> box_minus_rectangles(const Scene& scene);
 /// The sum of two oriented polygons with holes by the given method.
 Region minkowski_sum_exact(const CPolygonWithHoles& a, const CPolygonWithHoles& b,
                            MinkowskiMethod method);

@@ -11,8 +11,12 @@ namespace cspace::detail {
 QueryRegion::QueryRegion(const Scene& scene, const std::optional<Polygon>& robot, double theta_degrees)
     : scene_(with_workspace(scene)), cspace_(robot && !robot->vertices.empty()) {
   // Each C-obstacle once, at one rotation: the free region and point location share them.
-  space_ = build_cspace(scene_, cspace_ ? *robot : Polygon{}, theta_degrees);
-  blocked_ = std::move(space_.blocked);
+  space_ = build_cspace(scene_, cspace_ ? *robot : Polygon{}, theta_degrees, cspace_);
+  // A point's obstacles are the scene's: tested again from the scene when a query is refused,
+  // instead of held as exact polygons next to the free region (on a map of 10,000 rectangles
+  // they were a third of the build's peak memory). A robot's C-obstacles are kept.
+  if (cspace_) blocked_ = std::move(space_.blocked);
+  space_.blocked = {};
   free_ = space_.free;
   outline_ = std::make_unique<Boundary>(free_);
 }
@@ -33,16 +37,20 @@ QueryRegion::Placed QueryRegion::refuse(const ExactPoint2& p, bool is_start) con
   static_cast<ExactNode&>(placed.node) = make_node(q);
   const std::string name = std::string(is_start ? "start" : "goal") + " (" + p.x.to_string() + ", " + p.y.to_string() + ")";
   // Not in the free region: inside some obstacle (or C-obstacle), or beyond the workspace.
-  for (std::size_t i = 0; i < blocked_.size(); ++i) {
-    for (const auto& poly : blocked_[i].impl().polygons) {
-      if (bounded_side(poly, q) != CGAL::ON_BOUNDED_SIDE) continue;
-      placed.status = is_start ? PathStatus::start_blocked : PathStatus::goal_blocked;
-      placed.obstacle = i;
-      placed.reason = cspace_ ? name + " is inside the C-obstacle of " + detail::quoted(scene_.obstacles[i].name) +
-                                    ": the robot there would overlap the obstacle"
-                              : name + " is inside obstacle " + detail::quoted(scene_.obstacles[i].name);
-      return placed;
+  for (std::size_t i = 0; i < scene_.obstacles.size(); ++i) {
+    bool inside = false;
+    if (cspace_) {
+      for (const auto& poly : blocked_[i].impl().polygons) inside = inside || bounded_side(poly, q) == CGAL::ON_BOUNDED_SIDE;
+    } else {
+      inside = bounded_side(to_cgal(scene_.obstacles[i].shape), q) == CGAL::ON_BOUNDED_SIDE;
     }
+    if (!inside) continue;
+    placed.status = is_start ? PathStatus::start_blocked : PathStatus::goal_blocked;
+    placed.obstacle = i;
+    placed.reason = cspace_ ? name + " is inside the C-obstacle of " + detail::quoted(scene_.obstacles[i].name) +
+                                  ": the robot there would overlap the obstacle"
+                            : name + " is inside obstacle " + detail::quoted(scene_.obstacles[i].name);
+    return placed;
   }
   // Outside every obstacle's interior yet not free: beyond the bounds or enclosures (for a
   // robot, where it would stick out of them), or in the free space's closure only where it has

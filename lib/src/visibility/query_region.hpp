@@ -44,7 +44,7 @@ class QueryRegion {
   Scene scene_;  // with a workspace
   bool cspace_ = false;
   CSpace space_;  // the rotation and workspace the C-obstacles were built with
-  std::vector<Region> blocked_;  // per obstacle: the obstacle, or its C-obstacle
+  std::vector<Region> blocked_;  // per obstacle its C-obstacle (for a robot; empty for a point)
   Region free_;
   std::unique_ptr<Boundary> outline_;
 };
