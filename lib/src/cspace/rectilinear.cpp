@@ -65,6 +65,17 @@ std::optional<std::vector<std::array<int, 4>>> compress(const std::array<T, 4>& 
   return out;
 }
 
+// The intersection of two boxes {x0, y0, x1, y1} (empty when x0 >= x1 or y0 >= y1).
+template <class T>
+std::array<T, 4> intersection(const std::array<T, 4>& a, const std::array<T, 4>& b) {
+  return {std::max(a[0], b[0]), std::max(a[1], b[1]), std::min(a[2], b[2]), std::min(a[3], b[3])};
+}
+
+template <class T>
+bool has_area(const std::array<T, 4>& r) {
+  return r[0] < r[2] && r[1] < r[3];
+}
+
 // The exact box of a scene polygon that is an axis-aligned rectangle (four vertices, edges along
 // the axes), compared as decimals; nothing otherwise.
 std::optional<std::array<Decimal, 4>> decimal_rectangle(const Polygon& p) {
@@ -213,7 +224,6 @@ std::optional<Region> box_minus_rectangles(const Region& workspace, const std::v
   if (workspace.impl().polygons.size() != 1) return std::nullopt;
   const std::optional<std::array<FT, 4>> box = as_rectangle(workspace.impl().polygons[0]);
   if (!box) return std::nullopt;
-  const auto& [bx0, by0, bx1, by1] = *box;
   std::vector<std::array<FT, 4>> rects;
   for (const Region& r : blocked) {
     for (const CPolygonWithHoles& p : r.impl().polygons) {
@@ -221,10 +231,8 @@ std::optional<Region> box_minus_rectangles(const Region& workspace, const std::v
       if (!rect) return std::nullopt;
       // Clipped to the box; a rectangle meeting the box in no area blocks nothing (the
       // difference is regularised).
-      auto& [x0, y0, x1, y1] = *rect;
-      x0 = CGAL::max(x0, bx0), y0 = CGAL::max(y0, by0);
-      x1 = CGAL::min(x1, bx1), y1 = CGAL::min(y1, by1);
-      if (x0 < x1 && y0 < y1) rects.push_back(*rect);
+      const auto clipped = intersection(*rect, *box);
+      if (has_area(clipped)) rects.push_back(clipped);
     }
   }
   std::vector<FT> xs, ys;
@@ -241,22 +249,17 @@ std::optional<Region> box_minus_rectangles(const Scene& scene) {
   if (!scene.enclosures.empty()) {
     const auto e = decimal_rectangle(scene.enclosures[0]);
     if (!e) return std::nullopt;
-    box = box ? std::array<Decimal, 4>{std::max((*box)[0], (*e)[0]), std::max((*box)[1], (*e)[1]), std::min((*box)[2], (*e)[2]),
-                                       std::min((*box)[3], (*e)[3])}
-              : *e;
+    box = box ? intersection(*box, *e) : *e;
   }
-  const auto& [bx0, by0, bx1, by1] = *box;
-  if (!(bx0 < bx1 && by0 < by1)) return std::nullopt;
+  if (!has_area(*box)) return std::nullopt;
   std::vector<std::array<Decimal, 4>> rects;
   rects.reserve(scene.obstacles.size());
   for (const Obstacle& o : scene.obstacles) {
     if (!o.shape.holes.empty()) return std::nullopt;
     auto rect = decimal_rectangle(o.shape.outer);
     if (!rect) return std::nullopt;
-    auto& [x0, y0, x1, y1] = *rect;
-    x0 = std::max(x0, bx0), y0 = std::max(y0, by0);
-    x1 = std::min(x1, bx1), y1 = std::min(y1, by1);
-    if (x0 < x1 && y0 < y1) rects.push_back(*rect);
+    const auto clipped = intersection(*rect, *box);
+    if (has_area(clipped)) rects.push_back(clipped);
   }
   std::vector<Decimal> dx, dy;
   const auto cells = compress(*box, rects, dx, dy);
