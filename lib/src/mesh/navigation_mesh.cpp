@@ -197,26 +197,28 @@ std::optional<double> exact_double(const Decimal& d) {
   return d.sign() < 0 ? -v : v;
 }
 
-// The exact nodes of a query's start and goal. In a mesh whose vertices are all doubles exactly,
-// a start and goal that are doubles too (cell centres, integers) skip the rationals: every
-// predicate and distance then reads the doubles only, and exact_length() takes the rationals
-// from the doubles. A point that is not a double would need the other's rationals, so both
-// points take this path or neither does.
-std::pair<detail::ExactNode, detail::ExactNode> query_nodes(const ExactPoint2& start, const ExactPoint2& goal, bool doubles_mesh) {
+// The exact nodes of a query's start and goal, written into `s` and `t` (a thread's own, reused
+// query after query: an ExactNode's GMP numbers cost allocations to make and to free). In a mesh
+// whose vertices are all doubles exactly, a start and goal that are doubles too (cell centres,
+// integers) skip the rationals: every predicate and distance then reads the doubles only, and
+// exact_length() takes the rationals from the doubles. A point that is not a double would need
+// the other's rationals, so both points take this path or neither does.
+void query_nodes(const ExactPoint2& start, const ExactPoint2& goal, bool doubles_mesh, detail::ExactNode& s, detail::ExactNode& t) {
   const std::optional<double> c[4] = {exact_double(start.x), exact_double(start.y), exact_double(goal.x), exact_double(goal.y)};
   if (!(doubles_mesh && c[0] && c[1] && c[2] && c[3])) {
-    return {detail::make_node(detail::to_mpq(start.x), detail::to_mpq(start.y)),
-            detail::make_node(detail::to_mpq(goal.x), detail::to_mpq(goal.y))};
+    s = detail::make_node(detail::to_mpq(start.x), detail::to_mpq(start.y));
+    t = detail::make_node(detail::to_mpq(goal.x), detail::to_mpq(goal.y));
+    return;
   }
-  auto node = [](double x, double y) {
-    detail::ExactNode n;  // qx and qy stay 0 (see above)
+  auto set = [](detail::ExactNode& n, double x, double y) {
     n.x = x;
     n.y = y;
     n.err = 0.0;
     n.doubles_exact = true;
-    return n;
+    n.rationals = false;  // qx, qy, X, Y, D are stale and never read (see above)
   };
-  return {node(*c[0], *c[1]), node(*c[2], *c[3])};
+  set(s, *c[0], *c[1]);
+  set(t, *c[2], *c[3]);
 }
 
 }  // namespace
@@ -321,7 +323,8 @@ ShortestPath NavigationMesh::shortest_path(const ExactPoint2& start, const Exact
   const Impl& m = *impl_;
   ShortestPath result;
   const auto t0 = Clock::now();
-  const auto [s, t] = query_nodes(start, goal, m.doubles);
+  thread_local detail::ExactNode s, t;
+  query_nodes(start, goal, m.doubles, s, t);
   const mesh::Points points(m.mesh, s, t);
   const mesh::Place from = m.mesh.tris.empty() ? mesh::Place{} : m.place(points, points.start());
   const mesh::Place to = m.mesh.tris.empty() ? mesh::Place{} : m.place(points, points.goal());
@@ -354,7 +357,8 @@ ShortestPath NavigationMesh::shortest_path(const ExactPoint2& start, const Exact
   result.status = PathStatus::found;
   // The reported length is the nearest double of the exact sum, as the visibility graph's. A
   // start or goal at a corner is listed once.
-  std::vector<const detail::ExactNode*> path;
+  thread_local std::vector<const detail::ExactNode*> path;
+  path.clear();
   for (int id : found.points) {
     const detail::ExactNode& at = points[id];
     if (!path.empty() && detail::same_point(at, *path.back())) continue;
