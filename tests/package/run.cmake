@@ -66,3 +66,21 @@ string(FIND "${cspace_line}" "=> ${prefix}/" at)
 if(at EQUAL -1)
   message(FATAL_ERROR "the installed visgraph loads '${cspace_line}', not the library in ${prefix}")
 endif()
+
+# The installed Python package (when the bindings were built): Debian's python3 imports it from
+# the prefix through PYTHONPATH alone, and its extension finds the installed libcspace.
+if(PYTHON_EXECUTABLE AND PYTHON_INSTALL_DIR)
+  if(NOT EXISTS "${prefix}/${PYTHON_INSTALL_DIR}/cspace/__init__.pyi")
+    message(FATAL_ERROR "install is missing ${PYTHON_INSTALL_DIR}/cspace")
+  endif()
+  set(ENV{PYTHONPATH} "${prefix}/${PYTHON_INSTALL_DIR}")
+  file(WRITE "${WORK_DIR}/use_module.py" "import sys\nimport cspace\n"
+             "s = cspace.read_scene_file(sys.argv[1])\n"
+             "print(cspace.__version__, cspace.__file__)\n"
+             "print(round(cspace.VisibilityGraph(s).shortest_path(s.start, s.goal).length, 6))\n")
+  run("${PYTHON_EXECUTABLE}" "${WORK_DIR}/use_module.py" "${SCENE}")
+  message(STATUS "${last_output}")
+  if(NOT last_output MATCHES "^0.1.0 ${prefix}/" OR NOT last_output MATCHES "\n11.683239")
+    message(FATAL_ERROR "unexpected output of the installed Python module:\n${last_output}")
+  endif()
+endif()

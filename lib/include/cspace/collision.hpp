@@ -75,7 +75,7 @@ class CSPACE_EXPORT CollisionRobot {
 /// What a query hit: nothing, an obstacle (by index and name), or the workspace's walls (the
 /// bounds, or a `.poly` map's enclosures).
 struct CollisionHit {
-  bool colliding = false;               ///< the robot overlaps or touches something
+  bool colliding = false;               ///< the robot overlaps something (see CollisionWorld::collides)
   std::optional<std::size_t> obstacle;  ///< index in Scene::obstacles when an obstacle was hit
   std::string what;                     ///< the obstacle's name, "bounds", "enclosure"; empty when free
 };
@@ -130,8 +130,10 @@ class CSPACE_EXPORT CollisionWorld {
   CollisionWorld(const CollisionWorld&) = delete;
   CollisionWorld& operator=(const CollisionWorld&) = delete;
 
-  /// Whether `robot` at `pose` (radians) overlaps or touches an obstacle or a wall, and what.
-  /// A pose beyond the bounds collides with the bounds.
+  /// Whether `robot` at `pose` (radians) overlaps an obstacle or a wall, and what. A pose beyond
+  /// the bounds collides with the bounds. FCL decides in doubles: a robot that exactly touches
+  /// an obstacle (a contact of zero area) may be reported either way; clearance() is 0 there,
+  /// and relate() on the exact polygons tells touching from overlapping.
   CollisionHit collides(const CollisionRobot& robot, const Pose2& pose) const;
   /// collides() for many poses: one verdict each, in order.
   std::vector<bool> collides(const CollisionRobot& robot, const std::vector<Pose2>& poses) const;
