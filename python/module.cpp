@@ -223,6 +223,8 @@ void bind_geometry(py::module_& m) {
            }),
            "xmin"_a, "ymin"_a, "xmax"_a, "ymax"_a)
       .def(py::init([](const std::array<Decimal, 4>& b) { return ExactBox2{{b[0], b[1]}, {b[2], b[3]}}; }), "box"_a)
+      .def(py::init([](const std::pair<ExactPoint2, ExactPoint2>& b) { return ExactBox2{b.first, b.second}; }), "corners"_a,
+           "From (min, max): two points.")
       .def(py::init([](const ExactPoint2& lo, const ExactPoint2& hi) { return ExactBox2{lo, hi}; }), "min"_a, "max"_a)
       .def(py::self == py::self)
       .def(py::self != py::self)

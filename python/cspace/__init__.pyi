@@ -214,7 +214,7 @@ class ExactBox2:
     @overload
     def __init__(self, min: _PointLike, max: _PointLike) -> None: ...
 
-_ExactBox2Like = ExactBox2 | Sequence[_DecimalLike]
+_ExactBox2Like = ExactBox2 | Sequence[_DecimalLike] | tuple[_PointLike, _PointLike]
 
 class Pose2:
     """Position in world units, heading theta in radians counter-clockwise; (x, y, theta) converts."""
