@@ -133,6 +133,25 @@ World spiral() {
   return w;
 }
 
+// The worst case for preparing a map of rectangles: 9,000 rectangles (2 to 7 a side) on the
+// 1024 x 1024 map at positions in 1/64 units, so nearly every one brings new coordinates; the
+// compressed grid would be quadratic in them, and the free region is left to CGAL's Boolean
+// union (O((n + k) log n), k the edge crossings) instead of the cell tracing grid maps take.
+World scattered() {
+  constexpr int kSide = 1024;
+  Scene scene;
+  scene.bounds = ExactBox2{{Decimal(0), Decimal(0)}, {Decimal(kSide), Decimal(kSide)}};
+  std::mt19937_64 rng(2017);
+  std::uniform_int_distribution<int> at(0, (kSide - 8) * 64), size(2 * 64, 7 * 64);
+  auto units = [](int v) { return Decimal::from_double(v / 64.0); };  // exact: dyadic
+  for (int i = 0; i < 9000; ++i) {
+    const int x0 = at(rng), y0 = at(rng);
+    scene.obstacles.push_back(
+        {"r" + std::to_string(i), PolygonWithHoles{make_rectangle(units(x0), units(y0), units(size(rng)), units(size(rng))), {}}});
+  }
+  return World{"scattered", std::move(scene), {}};
+}
+
 const World& world(int index) {
   static std::map<int, World> worlds;
   auto it = worlds.find(index);
@@ -142,7 +161,8 @@ const World& world(int index) {
             : index == 2 ? movingai("brc202d")
             : index == 3 ? generated(false)
             : index == 4 ? generated(true)
-                         : spiral();
+            : index == 5 ? spiral()
+                         : scattered();
   return worlds.emplace(index, std::move(w)).first->second;
 }
 
@@ -162,7 +182,7 @@ Engine build(const World& w, bool mesh, Pinches pinches) {
   return e;
 }
 
-const char* const kWorlds[] = {"arena", "den520d", "brc202d", "generated", "generated-sealed", "spiral"};
+const char* const kWorlds[] = {"arena", "den520d", "brc202d", "generated", "generated-sealed", "spiral", "scattered"};
 
 // Arguments: world, engine (1 mesh, 0 graph). Everything before the first query. (Memory is
 // measured by the app, `visgraph MAP.poly --queries Q`, from the process's peak resident set: a
@@ -211,6 +231,7 @@ void BM_Queries(benchmark::State& state) {
 // The graph is left out on the generated maps: its build there takes minutes (O(n^2 log n)
 // with n > 30,000; see docs/performance.md).
 BENCHMARK(BM_Prepare)->ArgsProduct({{0, 1, 2, 3, 5}, {1}})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Prepare)->Args({6, 1})->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(BM_Prepare)->ArgsProduct({{0, 1, 2, 5}, {0}})->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(BM_Queries)->ArgsProduct({{0, 1, 2, 3, 4, 5}, {1}, {0, 1}})->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(BM_Queries)->ArgsProduct({{0, 1, 2, 5}, {0}, {1}})->Unit(benchmark::kMillisecond)->Iterations(1);
