@@ -2,6 +2,7 @@
 // The Python module's engines: C-obstacles, overlaps, visibility graph, navigation mesh, grids, Bug, collision.
 #include "common.hpp"
 
+#include <limits>
 #include <mutex>
 #include <sstream>
 
@@ -93,6 +94,10 @@ void bind_overlap(py::module_& m) {
 std::vector<std::pair<ExactPoint2, ExactPoint2>> queries_of(const py::handle& h) {
   std::vector<std::pair<ExactPoint2, ExactPoint2>> out;
   if (py::isinstance<py::array>(h)) {
+    // Text and objects row by row, so decimal strings are read exactly (NumPy would read them
+    // as doubles).
+    const char kind = py::reinterpret_borrow<py::array>(h).dtype().kind();
+    if (kind == 'U' || kind == 'S' || kind == 'O') return queries_of(h.attr("tolist")());
     const auto a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(h);
     if (!a) throw py::error_already_set();
     if (a.size() == 0) return out;
@@ -332,6 +337,11 @@ void bind_grid(py::module_& m) {
           "from_array",
           [](const py::array_t<bool, py::array::c_style | py::array::forcecast>& blocked) {
             if (blocked.ndim() != 2) throw InvalidArgument("a grid is a 2-D bool array (rows, columns)");
+            constexpr py::ssize_t kMax = std::numeric_limits<int>::max();
+            if (blocked.shape(0) > kMax || blocked.shape(1) > kMax) {
+              throw InvalidArgument("a grid of " + std::to_string(blocked.shape(0)) + " x " + std::to_string(blocked.shape(1)) +
+                                    " cells is too large");
+            }
             const auto h = static_cast<int>(blocked.shape(0)), w = static_cast<int>(blocked.shape(1));
             GridMap g(w, h);
             const bool* d = blocked.data();

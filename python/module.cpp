@@ -5,6 +5,7 @@
 #include <cmath>
 #include <functional>
 #include <sstream>
+#include <type_traits>
 
 namespace cspace::python {
 
@@ -66,6 +67,31 @@ py::array_t<double> rows_array(const std::vector<std::vector<double>>& rows, std
 }
 
 namespace {
+
+// The Decimal of a value for == and !=: nothing for what is not a number or not exact text.
+std::optional<Decimal> comparable_decimal(const py::handle& h) {
+  try {
+    return decimal_of(h);
+  } catch (const InvalidArgument&) {
+    return std::nullopt;
+  }
+}
+
+// Every Scene a Python user holds has valid shapes (the engines take that for granted): checked
+// when one is made or a field is assigned, as validate() checks it except for where the start
+// and goal lie (a blocked start is a query's status, not a bad scene).
+void check_shapes(const Scene& s) {
+  Scene shapes = s;
+  shapes.start.reset();
+  shapes.goal.reset();
+  validate(shapes);
+}
+
+// Is the value within what a double can hold (to_double() would not overflow)?
+bool within_double_range(const Decimal& d) {
+  if (d.sign() == 0) return true;
+  return static_cast<long>(d.digits().size()) + d.exponent() <= 308;
+}
 
 // --- exceptions ----------------------------------------------------------------------------
 
@@ -166,17 +192,34 @@ void bind_decimal(py::module_& m) {
       .def("__repr__", [](const DecimalValue& self) { return "Decimal('" + self.value.to_string() + "')"; })
       .def("__hash__",
            [](const DecimalValue& self) -> py::ssize_t {
-             // Equal to the hash of the float (and so of the int) when the value is one exactly.
-             const double v = self.value.to_double();
-             if (Decimal::from_double(v) == self.value) return py::hash(py::float_(v));
+             // Equal to the hash of the float (and so of the int) when the value is one exactly;
+             // values beyond the double range hash their text.
+             if (within_double_range(self.value)) {
+               const double v = self.value.to_double();
+               if (Decimal::from_double(v) == self.value) return py::hash(py::float_(v));
+             }
              return py::hash(py::str(self.value.to_string()));
            })
       .def(py::pickle([](const DecimalValue& self) { return py::make_tuple(self.value.to_string()); },
                       [](const py::tuple& t) { return DecimalValue{Decimal::parse(t[0].cast<std::string>())}; }));
   using D = const DecimalValue&;
   using E = const Decimal&;
-  d.def("__eq__", [](D a, E b) { return a.value == b; }, py::is_operator())
-      .def("__ne__", [](D a, E b) { return a.value != b; }, py::is_operator())
+  // == and != with anything: False and True for what is not a number (a str that is not decimal
+  // text, NaN, None), as Python compares unrelated values; the ordering stays strict.
+  d.def(
+       "__eq__",
+       [](D a, const py::object& b) {
+         const std::optional<Decimal> v = comparable_decimal(b);
+         return v && a.value == *v;
+       },
+       py::is_operator())
+      .def(
+          "__ne__",
+          [](D a, const py::object& b) {
+            const std::optional<Decimal> v = comparable_decimal(b);
+            return !v || a.value != *v;
+          },
+          py::is_operator())
       .def("__lt__", [](D a, E b) { return a.value < b; }, py::is_operator())
       .def("__le__", [](D a, E b) { return a.value <= b; }, py::is_operator())
       .def("__gt__", [](D a, E b) { return a.value > b; }, py::is_operator())
@@ -419,11 +462,13 @@ void bind_scene(py::module_& m) {
              s.start = std::move(start);
              s.goal = std::move(goal);
              s.chain = std::move(c);
+             check_shapes(s);
              return s;
            }),
            "bounds"_a = py::none(), "obstacles"_a = std::vector<Obstacle>{}, "enclosures"_a = std::vector<Polygon>{},
            "robot"_a = py::none(), "start"_a = py::none(), "goal"_a = py::none(), "chain"_a = py::none(),
-           "A scene made in code (not validated: see validate()).")
+           "A scene made in code. Its shapes are checked (InvalidArgument naming the first bad one: polygons, names, "
+           "bounds, the chain); validate() also checks that start and goal are free.")
       .def("find_obstacle",
            [](const Scene& s, std::string_view name) -> std::optional<Obstacle> {
              const Obstacle* o = s.find_obstacle(name);
@@ -437,13 +482,26 @@ void bind_scene(py::module_& m) {
         return "Scene(" + std::to_string(s.obstacles.size()) + " obstacles" + (s.bounds ? ", bounds" : "") +
                (s.robot ? ", robot '" + s.robot->name + "'" : "") + (s.start ? ", start" : "") + (s.goal ? ", goal" : "") + ")";
       });
-  def_field(scene, "bounds", &Scene::bounds, "Workspace limits, or None.");
-  def_field(scene, "enclosures", &Scene::enclosures, "Free-region boundaries (the .poly format's).");
-  def_field(scene, "obstacles", &Scene::obstacles, "Obstacles in file order.");
-  def_field(scene, "robot", &Scene::robot, "The robot, if the scene names one.");
+  // Assigning a field checks the scene it makes, and leaves the scene as it was when that fails.
+  const auto checked_field = [&](const char* name, auto member, const char* doc) {
+    using T = std::remove_reference_t<decltype(std::declval<Scene&>().*member)>;
+    scene.def_property(
+        name, [member](const Scene& self) -> T { return self.*member; },
+        [member](Scene& self, T value) {
+          Scene next = self;
+          next.*member = std::move(value);
+          check_shapes(next);
+          self = std::move(next);
+        },
+        doc);
+  };
+  checked_field("bounds", &Scene::bounds, "Workspace limits, or None.");
+  checked_field("enclosures", &Scene::enclosures, "Free-region boundaries (the .poly format's).");
+  checked_field("obstacles", &Scene::obstacles, "Obstacles in file order.");
+  checked_field("robot", &Scene::robot, "The robot, if the scene names one.");
   def_field(scene, "start", &Scene::start, "Start placement, or None.");
   def_field(scene, "goal", &Scene::goal, "Goal placement, or None.");
-  def_field(scene, "chain", &Scene::chain, "A kinematic chain, if the scene carries one.");
+  checked_field("chain", &Scene::chain, "A kinematic chain, if the scene carries one.");
 
   bind_enum<PlacementProblem>(m, "PlacementProblem", "Where a placement sits relative to the scene's free region.",
                               {{"none", PlacementProblem::none, "in the free region or on its boundary"},

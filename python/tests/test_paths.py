@@ -83,3 +83,14 @@ def test_bug_runs_and_their_bounds(data: pathlib.Path):
         assert r.distance == 8 and r.bound_holds
         assert r.trace.shape[1] == 2 and len(r.hits) == 1
         np.testing.assert_array_equal(r.trace[0], [5, 9])
+
+
+def test_decimal_strings_in_a_numpy_batch_are_exact():
+    # A 0.3-wide gap start: on the obstacle's edge exactly as text, inside it as the double 0.3.
+    scene = cspace.Scene(bounds=(0, 0, 10, 10), obstacles=[cspace.Obstacle("A", cspace.make_rectangle(0, 0, "0.3", 1))])
+    mesh = cspace.NavigationMesh(scene)
+    one = mesh.shortest_path(("0.3", "0.5"), (5, 5))
+    assert one.status == cspace.PathStatus.found
+    for batch in (np.array([["0.3", "0.5", "5", "5"]]), np.array([["0.3", "0.5", "5", "5"]], dtype=object)):
+        (answer,) = mesh.shortest_paths(batch)
+        assert answer.status == one.status and answer.length == one.length

@@ -79,3 +79,15 @@ def test_benchmark_runs_are_seeded_and_reproduce(env2):
     assert "Experiment cspace" in cspace.ompl_log(first)
     with pytest.raises(ZeroDivisionError):  # an exception in the callback comes back out
         cspace.run_benchmark(problem, request, lambda p: 1 / 0)
+
+
+def test_wrong_length_states_and_shards_are_refused(data):
+    env1 = cspace.read_scene_file(str(data / "env1.scene"))
+    problem = cspace.Problem.rigid(env1, cspace.CollisionRobot.box(1, 0.5), (1, 1, 0), (9, 9, 0))
+    for call in (lambda: problem.motion_valid([1.0], []), lambda: problem.distance([], [1, 1, 0]),
+                 lambda: problem.distance([1.0], [2, 3, 4, 5]), lambda: problem.collides([1.0])):
+        with pytest.raises(cspace.InvalidArgument):
+            call()
+    assert problem.distance([1, 1, 0], [4, 5, 0]) == pytest.approx(5.0)
+    with pytest.raises(cspace.InvalidArgument):
+        cspace.in_shard(0, 0, cspace.BenchmarkRequest(shards=0))

@@ -98,3 +98,40 @@ def test_svg_is_a_string_with_the_obstacles(data: pathlib.Path):
     svg = canvas.str()
     assert svg.startswith("<?xml") and svg.rstrip().endswith("</svg>")
     assert '<g id="paths">' in svg and ">A<" in svg and ">python<" in svg
+
+
+def test_scenes_made_in_code_have_valid_shapes():
+    # A bad shape is refused when the scene is made or a field is assigned (the engines would
+    # otherwise meet it), and the scene keeps its old value.
+    box = cspace.make_rectangle(1, 1, 2, 2)
+    bad = [cspace.Polygon(), cspace.Polygon([(1, 1), (1, 1), (2, 1), (2, 2)]), cspace.Polygon([(1, 1), (2, 2), (2, 1), (1, 2)])]
+    for polygon in bad:
+        with pytest.raises(cspace.InvalidArgument):
+            cspace.Scene(bounds=(0, 0, 10, 10), obstacles=[cspace.Obstacle("X", polygon)])
+    with pytest.raises(cspace.InvalidArgument):
+        cspace.Scene(bounds=(0, 0, 10, 10), obstacles=[cspace.Obstacle("X", cspace.PolygonWithHoles(box, [cspace.Polygon()]))])
+    scene = cspace.Scene(bounds=(0, 0, 10, 10), obstacles=[cspace.Obstacle("A", box)])
+    with pytest.raises(cspace.InvalidArgument):
+        scene.obstacles = [cspace.Obstacle("A", box), cspace.Obstacle("A", box)]  # names are unique
+    assert len(scene.obstacles) == 1
+    chain = cspace.SceneChain()
+    chain.name = "arm"
+    chain.base = (5, 5)
+    chain.lengths = [1, 1, 1]
+    chain.widths = []
+    with pytest.raises(cspace.InvalidArgument, match="one width per link"):
+        cspace.Scene(bounds=(0, 0, 10, 10), chain=chain)
+    # A start in an obstacle is a query's status, not a bad scene.
+    blocked = cspace.Scene(bounds=(0, 0, 10, 10), obstacles=[cspace.Obstacle("A", box)], start=(2, 2), goal=(9, 9))
+    assert cspace.VisibilityGraph(blocked).shortest_path(blocked.start, blocked.goal).status == cspace.PathStatus.start_blocked
+
+
+def test_decimal_equality_with_anything():
+    assert not (cspace.Decimal(1) == "abc") and cspace.Decimal(1) != "abc"
+    assert not (cspace.Decimal(1) == float("nan")) and cspace.Decimal(1) != None  # noqa: E711
+    assert cspace.Decimal(1) in ["x", cspace.Decimal(1)]
+    assert cspace.Decimal("0.1") == "0.1" and cspace.Decimal("0.1") != 0.1
+    huge = cspace.Decimal("1e100") * "1e100" * "1e100" * "1e100"
+    assert hash(huge) == hash(huge * 1) and hash(cspace.Decimal(3)) == hash(3)
+    with pytest.raises(cspace.InvalidArgument):
+        cspace.Decimal(1) < "abc"

@@ -75,10 +75,21 @@ void expect_same(const std::array<int, 4>& box, const std::vector<Polygon>& rect
     scene.obstacles.push_back({"r" + std::to_string(i), PolygonWithHoles{rects[i], {}}});
   }
   const Region oracle = frame.subtracted(Region::union_of(blocked));
-  const std::optional<Region> from_scene = box_minus_rectangles(scene);
-  ASSERT_TRUE(from_scene.has_value());
-  EXPECT_EQ(shapes(*from_scene), shapes(oracle));
-  EXPECT_EQ(corners(*from_scene), corners(oracle));
+  const auto expected_shapes = shapes(oracle);
+  const auto expected_corners = corners(oracle);
+  for (const RectangleMethod method : {RectangleMethod::cells, RectangleMethod::sweep}) {
+    SCOPED_TRACE(method == RectangleMethod::cells ? "cells" : "sweep");
+    const std::optional<Region> from_scene = box_minus_rectangles(scene, method);
+    ASSERT_TRUE(from_scene.has_value());
+    EXPECT_EQ(shapes(*from_scene), expected_shapes);
+    EXPECT_EQ(corners(*from_scene), expected_corners);
+    const std::optional<Region> from_regions = box_minus_rectangles(frame, blocked, method);
+    ASSERT_TRUE(from_regions.has_value());
+    EXPECT_EQ(shapes(*from_regions), expected_shapes);
+    EXPECT_EQ(corners(*from_regions), expected_corners);
+    EXPECT_TRUE(from_regions->subtracted(oracle).empty());
+    EXPECT_TRUE(oracle.subtracted(*from_regions).empty());
+  }
   const std::optional<Region> fast = box_minus_rectangles(frame, blocked);
   ASSERT_TRUE(fast.has_value());
   EXPECT_EQ(fast->components(), oracle.components());
@@ -130,17 +141,39 @@ TEST(BoxMinusRectangles, RandomOverlappingRectanglesWithDecimals) {
   }
 }
 
+TEST(BoxMinusRectangles, ScatteredRectanglesTakeTheSweep) {
+  // Rectangles at nearly all distinct coordinates (sixteenths): the compressed grid is
+  // quadratic, so the automatic choice is the sweep; overlapping, nested, crossing, touching.
+  std::mt19937_64 rng(23);
+  for (int trial = 0; trial < 25; ++trial) {
+    std::vector<Polygon> blocked;
+    const int n = 20 + static_cast<int>(rng() % 200);
+    auto sixteenths = [&](int lo, int span) {
+      const int v = lo + static_cast<int>(rng() % static_cast<unsigned>(span));
+      return Decimal::from_double(v / 16.0);
+    };
+    for (int i = 0; i < n; ++i) blocked.push_back(rect(sixteenths(-40, 1700), sixteenths(-40, 1700), sixteenths(1, 200), sixteenths(1, 200)));
+    expect_same({0, 0, 100, 100}, blocked, "scattered trial " + std::to_string(trial));
+  }
+}
+
 TEST(BoxMinusRectangles, DeclinesWhatItCannotDo) {
-  // A triangle, and rectangles with all-distinct coordinates beyond the cell limit.
+  // A triangle among the obstacles.
+  // Over the cell limit (where the automatic choice sweeps) the two agree.
+  std::vector<Region> spread;
+  for (int i = 1; i <= 400; ++i) spread.emplace_back(rect(Decimal(i), Decimal(i), Decimal::parse("0.5"), Decimal::parse("0.5")));
+  const auto swept = box_minus_rectangles(Region(rect(0, 0, 600, 600)), spread);
+  const auto counted = box_minus_rectangles(Region(rect(0, 0, 600, 600)), spread, RectangleMethod::cells);
+  ASSERT_TRUE(swept && counted);
+  EXPECT_EQ(swept->components(), 1u);
+  EXPECT_EQ(swept->impl().polygons[0].number_of_holes(), 400u);
+  EXPECT_EQ(shapes(*swept), shapes(*counted));
   // Not a rectangle as the workspace: a triangle.
   EXPECT_FALSE(box_minus_rectangles(Region(Polygon{{{Decimal(0), Decimal(0)}, {Decimal(9), Decimal(0)}, {Decimal(0), Decimal(9)}}}),
                                     {Region(rect(1, 1, 1, 1))})
                    .has_value());
   std::vector<Region> triangle{Region(Polygon{{{Decimal(1), Decimal(1)}, {Decimal(2), Decimal(1)}, {Decimal(1), Decimal(2)}}})};
   EXPECT_FALSE(box_minus_rectangles(Region(rect(0, 0, 10, 10)), triangle).has_value());
-  std::vector<Region> spread;
-  for (int i = 0; i < 2000; ++i) spread.emplace_back(rect(Decimal(i), Decimal(i), Decimal::parse("0.5"), Decimal::parse("0.5")));
-  EXPECT_FALSE(box_minus_rectangles(Region(rect(0, 0, 3000, 3000)), spread).has_value());
   // A scene with a triangle, or with two enclosures: the general operations.
   Scene scene;
   scene.bounds = ExactBox2{{Decimal(0), Decimal(0)}, {Decimal(10), Decimal(10)}};

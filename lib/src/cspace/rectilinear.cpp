@@ -1,13 +1,17 @@
 // SPDX-License-Identifier: MIT
 // The free space of a box minus axis-aligned rectangles without a Boolean operation: the
-// rectangles' coordinates compressed to a grid of cells, the cells covered counted with a
-// two-dimensional difference array, and the free cells' outline traced into CGAL's form of a
-// polygon set.
+// rectangles' coordinates compressed to a grid of cells, then either the cells covered counted
+// with a two-dimensional difference array and the free cells' outline traced (grid maps), or the
+// boundary found by two sweeps with cover counts in segment trees (rectangles at distinct
+// coordinates); both in CGAL's form of a polygon set.
 #include "detail/cobstacle.hpp"
+
+#include "detail/assert.hpp"
 
 #include <algorithm>
 #include <cstdint>
 #include <limits>
+#include <tuple>
 
 namespace cspace::detail {
 namespace {
@@ -42,12 +46,9 @@ int index_of(const std::vector<T>& sorted, const T& v) {
 
 // Rectangles {x0, y0, x1, y1} (already clipped to the box, each with area) as index ranges of
 // the compressed grid of their and the box's coordinates; the grid's coordinates in xs, ys.
-// Nothing when the grid would have more than 256 (n + 64) cells (2^26 at most): linear in the
-// rectangles for maps made of cells (a grid map's runs), up to quadratic for rectangles with
-// distinct coordinates, which are left to the general Boolean operations.
 template <class T>
-std::optional<std::vector<std::array<int, 4>>> compress(const std::array<T, 4>& box, const std::vector<std::array<T, 4>>& rects,
-                                                        std::vector<T>& xs, std::vector<T>& ys) {
+std::vector<std::array<int, 4>> compress(const std::array<T, 4>& box, const std::vector<std::array<T, 4>>& rects,
+                                         std::vector<T>& xs, std::vector<T>& ys) {
   xs = {box[0], box[2]};
   ys = {box[1], box[3]};
   for (const auto& [x0, y0, x1, y1] : rects) {
@@ -56,9 +57,6 @@ std::optional<std::vector<std::array<int, 4>>> compress(const std::array<T, 4>& 
   }
   xs = distinct(std::move(xs));
   ys = distinct(std::move(ys));
-  const std::int64_t W = static_cast<std::int64_t>(xs.size()) - 1, H = static_cast<std::int64_t>(ys.size()) - 1;
-  const std::int64_t limit = std::min<std::int64_t>(std::int64_t{1} << 26, 256 * (static_cast<std::int64_t>(rects.size()) + 64));
-  if (W * H > limit) return std::nullopt;
   std::vector<std::array<int, 4>> out;
   out.reserve(rects.size());
   for (const auto& [x0, y0, x1, y1] : rects) out.push_back({index_of(xs, x0), index_of(ys, y0), index_of(xs, x1), index_of(ys, y1)});
@@ -218,9 +216,291 @@ Region trace_free_cells(const std::vector<FT>& xs, const std::vector<FT>& ys, co
   return make_region(std::move(polygons));
 }
 
+// Cover counts of the elementary intervals [k, k + 1) of 0..n along one axis, for a sweep: how
+// many rectangles cover each, and the maximal uncovered runs inside a range.
+class CoverTree {
+ public:
+  explicit CoverTree(int n) : n_(n), count_(4 * static_cast<std::size_t>(n), 0), full_(4 * static_cast<std::size_t>(n), 0), any_(4 * static_cast<std::size_t>(n), 0) {}
+  void add(int lo, int hi, int delta) { add(1, 0, n_, lo, hi, delta); }
+  /// The uncovered runs [a, b) of [lo, hi), in order, adjacent ones joined.
+  void uncovered(int lo, int hi, std::vector<std::pair<int, int>>& out) const { uncovered(1, 0, n_, lo, hi, out); }
+
+ private:
+  void add(std::size_t node, int nl, int nr, int lo, int hi, int delta) {
+    if (hi <= nl || nr <= lo) return;
+    if (lo <= nl && nr <= hi) {
+      count_[node] += delta;
+    } else {
+      const int mid = nl + (nr - nl) / 2;
+      add(2 * node, nl, mid, lo, hi, delta);
+      add(2 * node + 1, mid, nr, lo, hi, delta);
+    }
+    const bool leaf = nr - nl == 1;
+    full_[node] = count_[node] > 0 || (!leaf && full_[2 * node] && full_[2 * node + 1]);
+    any_[node] = count_[node] > 0 || (!leaf && (any_[2 * node] || any_[2 * node + 1]));
+  }
+  void uncovered(std::size_t node, int nl, int nr, int lo, int hi, std::vector<std::pair<int, int>>& out) const {
+    if (hi <= nl || nr <= lo || full_[node]) return;
+    if (!any_[node]) {
+      const int a = std::max(lo, nl), b = std::min(hi, nr);
+      if (!out.empty() && out.back().second == a) out.back().second = b;
+      else out.emplace_back(a, b);
+      return;
+    }
+    const int mid = nl + (nr - nl) / 2;
+    uncovered(2 * node, nl, mid, lo, hi, out);
+    uncovered(2 * node + 1, mid, nr, lo, hi, out);
+  }
+  int n_;
+  std::vector<int> count_;
+  std::vector<char> full_, any_;
+};
+
+// A directed boundary edge between lattice points of the index grid, the free side on its left.
+struct LatticeEdge {
+  std::int64_t from, to;  // point keys (see key())
+  int dir;                // 0 east, 1 north, 2 west, 3 south
+};
+
+// The boundary pieces along one axis: a sweep over the first coordinate of `rects` ({a0, b0, a1,
+// b1}: [a0, a1) x [b0, b1)), the cover counts of the second in a tree over 0..m. At each sweep
+// position the boundary is where the cover changes from none to some or back; every point of the
+// rectangles' sides there is covered on one side at least, so each uncovered run found is boundary.
+// `emit(at, lo, hi, entering)`: a piece at `at` from lo to hi, `entering` when it is uncovered
+// before the position and covered after it.
+template <class Emit>
+void sweep_pieces(const std::vector<std::array<int, 4>>& rects, int m, const Emit& emit) {
+  struct Event {
+    int at, lo, hi, delta;
+  };
+  std::vector<Event> events;
+  events.reserve(2 * rects.size());
+  for (const auto& [a0, b0, a1, b1] : rects) {
+    events.push_back({a0, b0, b1, +1});
+    events.push_back({a1, b0, b1, -1});
+  }
+  std::sort(events.begin(), events.end(), [](const Event& p, const Event& q) { return std::tie(p.at, p.lo) < std::tie(q.at, q.lo); });
+  CoverTree tree(m);
+  std::vector<std::pair<int, int>> ranges, runs;
+  for (std::size_t i = 0; i < events.size();) {
+    std::size_t j = i;
+    ranges.clear();
+    for (; j < events.size() && events[j].at == events[i].at; ++j) {
+      // Sorted by lo: the sides at this position joined into disjoint ranges.
+      if (!ranges.empty() && events[j].lo <= ranges.back().second) ranges.back().second = std::max(ranges.back().second, events[j].hi);
+      else ranges.emplace_back(events[j].lo, events[j].hi);
+    }
+    for (bool after : {false, true}) {
+      if (after) {
+        for (std::size_t k = i; k < j; ++k) tree.add(events[k].lo, events[k].hi, events[k].delta);
+      }
+      runs.clear();
+      for (const auto& [lo, hi] : ranges) tree.uncovered(lo, hi, runs);
+      for (const auto& [lo, hi] : runs) emit(events[i].at, lo, hi, !after);
+    }
+    i = j;
+  }
+}
+
+// For ray shooting down from points: over the elementary intervals of 0..n, the latest range
+// assigned over each (assignments come in increasing height, so the latest is the highest).
+class LatestTree {
+ public:
+  explicit LatestTree(int n) : n_(n), stamp_(4 * static_cast<std::size_t>(n), -1), value_(4 * static_cast<std::size_t>(n), -1) {}
+  void assign(int lo, int hi, int value) { assign(1, 0, n_, lo, hi, ++time_, value); }
+  /// The value last assigned over [k, k + 1), or -1.
+  int at(int k) const {
+    std::size_t node = 1;
+    int nl = 0, nr = n_, best_stamp = -1, best = -1;
+    while (true) {
+      if (stamp_[node] > best_stamp) best_stamp = stamp_[node], best = value_[node];
+      if (nr - nl == 1) return best;
+      const int mid = nl + (nr - nl) / 2;
+      if (k < mid) node = 2 * node, nr = mid;
+      else node = 2 * node + 1, nl = mid;
+    }
+  }
+
+ private:
+  void assign(std::size_t node, int nl, int nr, int lo, int hi, int stamp, int value) {
+    if (hi <= nl || nr <= lo) return;
+    if (lo <= nl && nr <= hi) {
+      stamp_[node] = stamp;
+      value_[node] = value;
+      return;
+    }
+    const int mid = nl + (nr - nl) / 2;
+    assign(2 * node, nl, mid, lo, hi, stamp, value);
+    assign(2 * node + 1, mid, nr, lo, hi, stamp, value);
+  }
+  int n_, time_ = 0;
+  std::vector<int> stamp_, value_;
+};
+
+// The same free region as trace_free_cells() by sweeps, for rectangles whose compressed grid is
+// too large to fill: the boundary's vertical pieces by a sweep over x with cover counts of y,
+// the horizontal ones by a sweep over y, the rings joined at their ends (turning right where two
+// free quadrants meet at a point, as there), and each hole given to the polygon whose boundary a
+// ray down from its lowest point meets first. O((n + b) log n) for n rectangles and b boundary
+// pieces.
+Region sweep_free_region(const std::vector<FT>& xs, const std::vector<FT>& ys, const std::vector<std::array<int, 4>>& rects) {
+  const int w = static_cast<int>(xs.size()) - 1, h = static_cast<int>(ys.size()) - 1;
+  // Indices shifted by one, and the outside of the box as four walls one index wide: the box's
+  // sides are then boundary like the rectangles'. The walls' own outer ring is dropped below.
+  const int nx = w + 2, ny = h + 2;
+  std::vector<std::array<int, 4>> all;
+  all.reserve(rects.size() + 4);
+  for (const auto& [x0, y0, x1, y1] : rects) all.push_back({x0 + 1, y0 + 1, x1 + 1, y1 + 1});
+  all.push_back({0, 0, nx, 1});
+  all.push_back({0, ny - 1, nx, ny});
+  all.push_back({0, 1, 1, ny - 1});
+  all.push_back({nx - 1, 1, nx, ny - 1});
+  const std::int64_t row = static_cast<std::int64_t>(nx) + 1;
+  auto key = [row](int i, int j) { return static_cast<std::int64_t>(j) * row + i; };
+
+  std::vector<LatticeEdge> edges;
+  sweep_pieces(all, ny, [&](int x, int lo, int hi, bool entering) {
+    // Free on the left: going north along a side free to its west, south along one free to its east.
+    if (entering) edges.push_back({key(x, lo), key(x, hi), 1});
+    else edges.push_back({key(x, hi), key(x, lo), 3});
+  });
+  std::vector<std::array<int, 4>> transposed;
+  transposed.reserve(all.size());
+  for (const auto& [x0, y0, x1, y1] : all) transposed.push_back({y0, x0, y1, x1});
+  sweep_pieces(transposed, nx, [&](int y, int lo, int hi, bool entering) {
+    // West along a side free below it, east along one free above it.
+    if (entering) edges.push_back({key(hi, y), key(lo, y), 2});
+    else edges.push_back({key(lo, y), key(hi, y), 0});
+  });
+  std::sort(edges.begin(), edges.end(), [](const LatticeEdge& a, const LatticeEdge& b) { return std::tie(a.from, a.dir) < std::tie(b.from, b.dir); });
+
+  // Rings: from each edge not yet used, follow the boundary (two ways on at a point where free
+  // quadrants meet diagonally: the right turn).
+  std::vector<int> ring_of(edges.size(), -1);
+  // A ring is its polygon's outer boundary when the free side of its lowest side is above it
+  // (the ring leaves its lowest, then leftmost, corner going east), a hole's when it is below.
+  // (Not the turning number: where a hole's ring touches the outer one at a point, the two are
+  // one ring turning right twice there, and it winds clockwise.)
+  struct Ring {
+    std::vector<std::int64_t> corners;
+    std::int64_t lowest = std::numeric_limits<std::int64_t>::max();  // its lowest, then leftmost, corner
+    bool outer = false;
+  };
+  std::vector<Ring> rings;
+  for (std::size_t e0 = 0; e0 < edges.size(); ++e0) {
+    if (ring_of[e0] >= 0) continue;
+    const int r = static_cast<int>(rings.size());
+    Ring ring;
+    std::size_t e = e0;
+    do {
+      ring_of[e] = r;
+      const std::int64_t v = edges[e].to;
+      const int d = edges[e].dir;
+      auto first = std::lower_bound(edges.begin(), edges.end(), v, [](const LatticeEdge& a, std::int64_t k) { return a.from < k; });
+      CSPACE_ASSERT(first != edges.end() && first->from == v, "every boundary point has an edge leaving it");
+      std::size_t next = static_cast<std::size_t>(first - edges.begin());
+      if (next + 1 < edges.size() && edges[next + 1].from == v && edges[next + 1].dir == (d + 3) % 4) ++next;
+      const int turn = (edges[next].dir - d + 4) % 4;
+      CSPACE_ASSERT(turn == 1 || turn == 3, "pieces are maximal: the boundary turns at each end");
+      ring.corners.push_back(v);
+      if (v < ring.lowest) {  // keys order by row, then column
+        ring.lowest = v;
+        ring.outer = edges[next].dir == 0;
+      }
+      e = next;
+    } while (e != e0);
+    rings.push_back(std::move(ring));
+  }
+
+  // Each hole's polygon: a ray down from just right of its lowest corner meets first a horizontal
+  // side of a ring of the same free face, the face's outer ring or another of its holes.
+  std::vector<int> owner_edge(rings.size(), -1);
+  {
+    std::vector<std::pair<std::int64_t, int>> queries;  // (lowest corner, ring)
+    for (std::size_t r = 0; r < rings.size(); ++r) {
+      if (!rings[r].outer) queries.emplace_back(rings[r].lowest, static_cast<int>(r));
+    }
+    std::sort(queries.begin(), queries.end());
+    std::vector<std::size_t> horizontal;
+    for (std::size_t e = 0; e < edges.size(); ++e) {
+      if (edges[e].dir % 2 == 0) horizontal.push_back(e);
+    }
+    std::sort(horizontal.begin(), horizontal.end(), [&](std::size_t a, std::size_t b) { return edges[a].from / row < edges[b].from / row; });
+    LatestTree below(nx);
+    std::size_t q = 0, k = 0;
+    while (q < queries.size()) {
+      const std::int64_t level = queries[q].first / row;
+      for (; k < horizontal.size() && edges[horizontal[k]].from / row < level; ++k) {
+        const LatticeEdge& e = edges[horizontal[k]];
+        const int a = static_cast<int>(e.from % row), b = static_cast<int>(e.to % row);
+        below.assign(std::min(a, b), std::max(a, b), static_cast<int>(horizontal[k]));
+      }
+      for (; q < queries.size() && queries[q].first / row == level; ++q) {
+        owner_edge[static_cast<std::size_t>(queries[q].second)] = below.at(static_cast<int>(queries[q].first % row));
+      }
+    }
+  }
+  // The walls' outer ring (through the corner (0, 0)) bounds nothing free inside the box.
+  const std::int64_t outside = key(0, 0);
+  std::vector<int> polygon_of(rings.size(), -1);
+  std::vector<CPolygonWithHoles> polygons;
+  auto polygon = [&](const Ring& ring) {
+    std::vector<CPoint> points;
+    points.reserve(ring.corners.size());
+    for (const std::int64_t v : ring.corners) {
+      points.emplace_back(xs[static_cast<std::size_t>(v % row - 1)], ys[static_cast<std::size_t>(v / row - 1)]);
+    }
+    return CPolygon(points.begin(), points.end());
+  };
+  for (std::size_t r = 0; r < rings.size(); ++r) {
+    if (!rings[r].outer || rings[r].lowest == outside) continue;
+    polygon_of[r] = static_cast<int>(polygons.size());
+    polygons.emplace_back(polygon(rings[r]));
+  }
+  // A hole's polygon: that of the outer ring its ray meets, or of the hole it meets (whose lowest
+  // corner is lower, so the chain ends), followed without recursion.
+  auto owner = [&](std::size_t r) {
+    std::vector<std::size_t> chain;
+    while (polygon_of[r] < 0) {
+      chain.push_back(r);
+      const int e = owner_edge[r];
+      CSPACE_ASSERT(e >= 0, "a hole has a ring below it");
+      r = static_cast<std::size_t>(ring_of[static_cast<std::size_t>(e)]);
+    }
+    for (const std::size_t c : chain) polygon_of[c] = polygon_of[r];
+    return polygon_of[r];
+  };
+  std::vector<std::vector<CPolygon>> holes(polygons.size());
+  for (std::size_t r = 0; r < rings.size(); ++r) {
+    if (rings[r].outer || rings[r].lowest == outside) continue;
+    holes[static_cast<std::size_t>(owner(r))].push_back(polygon(rings[r]));
+  }
+  std::vector<CPolygonWithHoles> out;
+  out.reserve(polygons.size());
+  for (std::size_t p = 0; p < polygons.size(); ++p) {
+    out.emplace_back(polygons[p].outer_boundary(), holes[p].begin(), holes[p].end());
+  }
+  return make_region(std::move(out));
+}
+
+// The free cells traced when the compressed grid has at most 256 (n + 64) cells (2^26 at most:
+// linear in the rectangles for maps made of cells, a grid map's runs), else the sweeps (up to
+// quadratic cells for rectangles with distinct coordinates).
+Region free_region(const std::vector<FT>& xs, const std::vector<FT>& ys, const std::vector<std::array<int, 4>>& rects,
+                   RectangleMethod method) {
+  const std::int64_t cells = (static_cast<std::int64_t>(xs.size()) - 1) * (static_cast<std::int64_t>(ys.size()) - 1);
+  const std::int64_t limit = std::min<std::int64_t>(std::int64_t{1} << 26, 256 * (static_cast<std::int64_t>(rects.size()) + 64));
+  if (method == RectangleMethod::cells || (method == RectangleMethod::automatic && cells <= limit)) return trace_free_cells(xs, ys, rects);
+  return sweep_free_region(xs, ys, rects);
+}
+
 }  // namespace
 
 std::optional<Region> box_minus_rectangles(const Region& workspace, const std::vector<Region>& blocked) {
+  return box_minus_rectangles(workspace, blocked, RectangleMethod::automatic);
+}
+
+std::optional<Region> box_minus_rectangles(const Region& workspace, const std::vector<Region>& blocked, RectangleMethod method) {
   if (workspace.impl().polygons.size() != 1) return std::nullopt;
   const std::optional<std::array<FT, 4>> box = as_rectangle(workspace.impl().polygons[0]);
   if (!box) return std::nullopt;
@@ -237,11 +517,12 @@ std::optional<Region> box_minus_rectangles(const Region& workspace, const std::v
   }
   std::vector<FT> xs, ys;
   const auto cells = compress(*box, rects, xs, ys);
-  if (!cells) return std::nullopt;
-  return trace_free_cells(xs, ys, *cells);
+  return free_region(xs, ys, cells, method);
 }
 
-std::optional<Region> box_minus_rectangles(const Scene& scene) {
+std::optional<Region> box_minus_rectangles(const Scene& scene) { return box_minus_rectangles(scene, RectangleMethod::automatic); }
+
+std::optional<Region> box_minus_rectangles(const Scene& scene, RectangleMethod method) {
   // The workspace as a decimal box: the bounds, an enclosure that is a rectangle, or both.
   if (scene.enclosures.size() > 1 || (!scene.bounds && scene.enclosures.empty())) return std::nullopt;
   std::optional<std::array<Decimal, 4>> box;
@@ -263,14 +544,13 @@ std::optional<Region> box_minus_rectangles(const Scene& scene) {
   }
   std::vector<Decimal> dx, dy;
   const auto cells = compress(*box, rects, dx, dy);
-  if (!cells) return std::nullopt;
   // Exact numbers for the distinct coordinates only.
   std::vector<FT> xs, ys;
   xs.reserve(dx.size());
   ys.reserve(dy.size());
   for (const Decimal& d : dx) xs.push_back(to_ft(d));
   for (const Decimal& d : dy) ys.push_back(to_ft(d));
-  return trace_free_cells(xs, ys, *cells);
+  return free_region(xs, ys, cells, method);
 }
 
 }  // namespace cspace::detail

@@ -188,6 +188,9 @@ std::string signature(const BenchmarkRequest& r) {
 }  // namespace
 
 bool in_shard(std::size_t planner_index, unsigned run, const BenchmarkRequest& request) {
+  if (request.shards == 0 || request.shard == 0 || request.shard > request.shards) {
+    throw InvalidArgument("shard " + std::to_string(request.shard) + " of " + std::to_string(request.shards) + ": need 1 <= shard <= shards");
+  }
   const std::uint64_t g = static_cast<std::uint64_t>(planner_index) * request.runs + run;
   return g % request.shards == request.shard - 1;
 }

@@ -143,8 +143,14 @@ std::size_t Problem::dimension() const {
   return 0;
 }
 
+namespace {
+void check_size(const State& s, std::size_t dimension) {
+  if (s.size() != dimension) throw InvalidArgument("a state of this problem has " + std::to_string(dimension) + " coordinates");
+}
+}  // namespace
+
 CollisionHit Problem::collides(const State& s) const {
-  if (s.size() != dimension()) throw InvalidArgument("a state of this problem has " + std::to_string(dimension()) + " coordinates");
+  check_size(s, dimension());
   switch (impl_->kind) {
     case RobotKind::point: return impl_->world->collides(Point2(s[0], s[1]));
     case RobotKind::rigid: return impl_->world->collides(*impl_->robot, impl_->pose(s));
@@ -154,6 +160,8 @@ CollisionHit Problem::collides(const State& s) const {
 }
 
 MotionResult Problem::motion_valid(const State& a, const State& b, MotionCheck mode, double resolution) const {
+  check_size(a, dimension());
+  check_size(b, dimension());
   switch (impl_->kind) {
     case RobotKind::point: return impl_->world->motion_valid(Point2(a[0], a[1]), Point2(b[0], b[1]), mode, resolution);
     case RobotKind::rigid: return impl_->world->motion_valid(*impl_->robot, impl_->pose(a), impl_->pose(b), mode, resolution);
@@ -164,6 +172,8 @@ MotionResult Problem::motion_valid(const State& a, const State& b, MotionCheck m
 }
 
 double Problem::distance(const State& a, const State& b) const {
+  check_size(a, dimension());
+  check_size(b, dimension());
   switch (impl_->kind) {
     case RobotKind::point: return std::hypot(b[0] - a[0], b[1] - a[1]);
     case RobotKind::rigid: return std::hypot(b[0] - a[0], b[1] - a[1]) + 0.5 * std::fabs(wrapped(a[2], b[2]));

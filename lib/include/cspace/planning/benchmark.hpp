@@ -90,7 +90,8 @@ struct BenchmarkProgress {
 };
 
 /// Whether run `run` of the planner at `planner_index` belongs to shard `shard` of `shards`:
-/// runs are dealt round-robin over the shards in (planner, run) order.
+/// runs are dealt round-robin over the shards in (planner, run) order. InvalidArgument unless
+/// 1 <= shard <= shards.
 CSPACE_PLANNING_EXPORT bool in_shard(std::size_t planner_index, unsigned run, const BenchmarkRequest& request);
 
 /// Checks a request without running it: InvalidArgument for an unknown or repeated planner, 0

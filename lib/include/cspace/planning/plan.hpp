@@ -58,7 +58,8 @@ class CSPACE_PLANNING_EXPORT Problem {
   /// Number of state coordinates.
   std::size_t dimension() const;
 
-  /// Whether a state collides, and with what.
+  /// Whether a state collides, and with what. Here and below, InvalidArgument for a state
+  /// without dimension() coordinates.
   CollisionHit collides(const State& s) const;
   /// Whether the straight motion from `a` to `b` is free (the motion the planners check: linear
   /// positions, the heading and joints the shorter way round).
