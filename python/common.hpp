@@ -34,6 +34,12 @@ std::optional<Decimal> decimal_of(py::handle h);
 /// Text of a C++ string that may hold bytes that are not UTF-8 (escaped, never an exception).
 py::str text_of(const std::string& s);
 
+/// A file path from a str, bytes or os.PathLike (pathlib.Path), as os.fsdecode(os.fspath(p)).
+inline std::string path_of(const py::object& p) {
+  const py::module_ os = py::module_::import("os");
+  return os.attr("fsdecode")(os.attr("fspath")(p)).cast<std::string>();
+}
+
 /// An N x 2 float64 array of points.
 py::array_t<double> points_array(const std::vector<Point2>& points);
 /// Points from anything NumPy reads as an N x 2 float array (an empty list is no points).

@@ -370,7 +370,14 @@ void bind_grid(py::module_& m) {
                   "Parses plain ASCII rows ('.' and 'G' free; '#', '@', 'O', 'T' blocked).")
       .def_static("rasterize", &GridMap::rasterize, "scene"_a, "cell_size"_a, release(),
                   "Rasterises a scene's bounds at cell_size (exact): a cell is blocked when it meets an obstacle's interior.")
-      .def_static("read", &GridMap::read, "path"_a, release(), "Reads a file: .map as MovingAI, anything else as plain ASCII.")
+      .def_static(
+          "read",
+          [](const py::object& path) {
+            const std::string p = path_of(path);
+            py::gil_scoped_release unlocked;
+            return GridMap::read(p);
+          },
+          "path"_a, "Reads a file (a str, bytes or os.PathLike path): .map as MovingAI, anything else as plain ASCII.")
       .def("width", &GridMap::width, "Columns.")
       .def("height", &GridMap::height, "Rows.")
       .def("free", &GridMap::free, "x"_a, "y"_a, "True for a cell inside the grid that is free.")

@@ -559,8 +559,15 @@ void bind_io(py::module_& m) {
         "Parses a .poly map (enclosures and obstacles O1, O2, ...). ParseError on any problem.");
   m.def("parse", &parse, "text"_a, "format"_a, "path"_a = "<string>", "options"_a = ReadOptions{}, release(),
         "Parses text in the given format.");
-  m.def("read_scene_file", &read_scene_file, "path"_a, "format"_a = py::none(), "options"_a = ReadOptions{},
-        release(), "Reads a scene file; the format from format or else the extension. ParseError (at 1:1 for a file that "
+  m.def(
+      "read_scene_file",
+      [](const py::object& path, std::optional<SceneFormat> format, const ReadOptions& options) {
+        const std::string p = path_of(path);
+        py::gil_scoped_release unlocked;
+        return read_scene_file(p, format, options);
+      },
+      "path"_a, "format"_a = py::none(), "options"_a = ReadOptions{},
+      "Reads a scene file (a str, bytes or os.PathLike path; GIL released); the format from format or else the extension. ParseError (at 1:1 for a file that "
         "cannot be opened, is empty or has no known extension).");
   m.def("format_scene", &format_scene, "scene"_a, release(), "Writes .scene text; parse_scene() of it gives back an equal Scene.");
   m.def("format_wkt", &format_wkt, "scene"_a, release(), "Writes the obstacles as WKT, one POLYGON a line (nothing else has a WKT form).");
@@ -576,7 +583,14 @@ void bind_io(py::module_& m) {
   def_value(query, "source", &PointQuery::source, "Where the line is (its first number).");
   m.def("parse_point_queries", &parse_point_queries, "text"_a, "path"_a = "<string>", release(),
         "Parses 'sx sy gx gy' lines (exact decimals; blank lines and # comments skipped). ParseError on a bad line.");
-  m.def("read_point_queries", &read_point_queries, "path"_a, release(), "Reads and parses a query file.");
+  m.def(
+      "read_point_queries",
+      [](const py::object& path) {
+        const std::string p = path_of(path);
+        py::gil_scoped_release unlocked;
+        return read_point_queries(p);
+      },
+      "path"_a, "Reads and parses a query file (a str, bytes or os.PathLike path).");
   m.def("read_text_file", &read_text_file, "path"_a, release(), "Reads a whole file (ParseError at 1:1 when it cannot).");
   m.def("write_file_atomically", &write_file_atomically, "path"_a, "content"_a, release(),
         "Writes content to path through a temporary file renamed into place; Error on failure.");

@@ -62,6 +62,17 @@ pl::PlanRequest request_of(std::string planner, double time, std::optional<std::
 // CollisionRobot), else the scene's robot, else the scene's chain, else a point; start and goal
 // given (a point, an (x, y, yaw) pose with yaw in radians, or joint angles in radians), else the
 // scene's (its headings and joint angles are degrees).
+// o as a T, or InvalidArgument saying what `what` must be (pybind11's own cast error names no
+// argument and is not a cspace.Error).
+template <typename T>
+T cast_arg(const py::object& o, const std::string& what) {
+  try {
+    return o.cast<T>();
+  } catch (const py::cast_error&) {
+    throw InvalidArgument(what + ", not " + py::repr(o).cast<std::string>());
+  }
+}
+
 pl::Problem problem_for(const Scene& scene, const py::object& robot, const py::object& start, const py::object& goal,
                         const py::object& base) {
   enum class Kind { point, rigid, chain } kind = Kind::point;
@@ -82,7 +93,9 @@ pl::Problem problem_for(const Scene& scene, const py::object& robot, const py::o
     body = robot.cast<CollisionRobot>();
     kind = body->is_chain() ? Kind::chain : Kind::rigid;
   } else {
-    const Robot r = py::isinstance<Robot>(robot) ? robot.cast<Robot>() : Robot{"robot", robot.cast<Polygon>()};
+    const Robot r = py::isinstance<Robot>(robot)
+                        ? robot.cast<Robot>()
+                        : Robot{"robot", cast_arg<Polygon>(robot, "robot must be a Robot, a Polygon, a CollisionRobot or None")};
     if (!r.is_point()) {
       kind = Kind::rigid;
       body = CollisionRobot::rigid(r);
@@ -95,7 +108,7 @@ pl::Problem problem_for(const Scene& scene, const py::object& robot, const py::o
     return py::cast(own->to_pose());
   };
   auto joints = [&](const py::object& given, const std::vector<Decimal>& own, const char* which) {
-    if (!given.is_none()) return given.cast<pl::State>();
+    if (!given.is_none()) return cast_arg<pl::State>(given, std::string(which) + " must be the chain's joint angles (radians)");
     if (!scene.chain || own.empty()) throw InvalidArgument(std::string("the scene's chain has no ") + which + " angles: give " + which + "=");
     pl::State s;
     for (const Decimal& d : own) s.push_back(d.to_double() * kRadiansPerDegree);
@@ -103,21 +116,21 @@ pl::Problem problem_for(const Scene& scene, const py::object& robot, const py::o
   };
   switch (kind) {
     case Kind::point: {
-      const Point2 a = placement(start, scene.start, "start").cast<Point2>();
-      const Point2 b = placement(goal, scene.goal, "goal").cast<Point2>();
+      const Point2 a = cast_arg<Point2>(placement(start, scene.start, "start"), "start must be an (x, y) point for a point robot");
+      const Point2 b = cast_arg<Point2>(placement(goal, scene.goal, "goal"), "goal must be an (x, y) point for a point robot");
       py::gil_scoped_release unlocked;
       return pl::Problem::point(scene, a, b);
     }
     case Kind::rigid: {
-      const Pose2 a = placement(start, scene.start, "start").cast<Pose2>();
-      const Pose2 b = placement(goal, scene.goal, "goal").cast<Pose2>();
+      const Pose2 a = cast_arg<Pose2>(placement(start, scene.start, "start"), "start must be an (x, y, yaw) pose for a rigid robot");
+      const Pose2 b = cast_arg<Pose2>(placement(goal, scene.goal, "goal"), "goal must be an (x, y, yaw) pose for a rigid robot");
       py::gil_scoped_release unlocked;
       return pl::Problem::rigid(scene, *body, a, b);
     }
     case Kind::chain:
     default: {
       Pose2 at;
-      if (!base.is_none()) at = base.cast<Pose2>();
+      if (!base.is_none()) at = cast_arg<Pose2>(base, "base must be an (x, y, yaw) pose");
       else if (scene.chain) at = Pose2{scene.chain->base.approx(), scene.chain->base_theta_degrees.to_double() * kRadiansPerDegree};
       const pl::State a = joints(start, scene.chain ? scene.chain->start_degrees : std::vector<Decimal>{}, "start");
       const pl::State b = joints(goal, scene.chain ? scene.chain->goal_degrees : std::vector<Decimal>{}, "goal");

@@ -9,6 +9,11 @@ raises cspace.Error (cspace.ParseError with path, line and column for files,
 cspace.InvalidArgument for arguments); expected outcomes of queries are statuses.
 """
 
+try:
+    import numpy  # noqa: F401  (the extension needs it: paths and point sets are NumPy arrays)
+except ImportError as error:  # pragma: no cover - a machine without NumPy
+    raise ImportError("cspace needs NumPy: on Debian, apt-get install python3-numpy and use /usr/bin/python3") from error
+
 from . import _cspace
 from ._cspace import *  # noqa: F401,F403
 

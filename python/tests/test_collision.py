@@ -98,3 +98,16 @@ def test_two_threads_check_separate_worlds_at_once(data: pathlib.Path):
         third = (t1 - t0) / 3
         assert any(t0 + third < t < t1 - third for t in ticks), (spans, len(ticks))
     assert spans[0][0] < spans[1][1] and spans[1][0] < spans[0][1]  # the two calls overlapped
+
+
+def test_poses_that_are_not_finite_and_bad_outlines_are_refused(env1):
+    world = cspace.CollisionWorld(env1)
+    for pose in ((float("nan"), 5, 0), (2, 5, float("inf"))):
+        with pytest.raises(cspace.InvalidArgument, match="not finite"):
+            world.collides(BOX, pose)
+        with pytest.raises(cspace.InvalidArgument, match="not finite"):
+            world.clearance(BOX, pose)
+    with pytest.raises(cspace.InvalidArgument):
+        world.collides(BOX, np.array([[2, 5, 0], [float("nan"), 5, 0]]))
+    with pytest.raises(cspace.InvalidArgument):
+        cspace.CollisionRobot.rigid(cspace.Robot("x", cspace.Polygon([(0, 0), (0, 0), (1, 0), (1, 1)])))

@@ -91,3 +91,11 @@ def test_wrong_length_states_and_shards_are_refused(data):
     assert problem.distance([1, 1, 0], [4, 5, 0]) == pytest.approx(5.0)
     with pytest.raises(cspace.InvalidArgument):
         cspace.in_shard(0, 0, cspace.BenchmarkRequest(shards=0))
+
+
+def test_bad_plan_arguments_are_invalid_arguments(data):
+    env1 = cspace.read_scene_file(data / "env1.scene")  # a pathlib.Path
+    box = cspace.CollisionRobot.box(1, 0.5)
+    for kwargs in ({"robot": 5}, {"robot": "box"}, {"robot": box, "start": (1, 1)}, {"start": (1, 1, 0)}, {"start": "abc"}):
+        with pytest.raises(cspace.InvalidArgument):
+            cspace.plan(env1, time=0.05, **kwargs)

@@ -50,7 +50,8 @@ class CSPACE_EXPORT CollisionRobot {
   const std::vector<ChainLink>& links() const;
 
   /// The robot of a scene (`robot` statement, `--robot FILE`). InvalidArgument for a point
-  /// robot (no outline): check a point with CollisionWorld::locate-style queries instead.
+  /// robot (no outline): check a point with CollisionWorld::locate-style queries instead, or for
+  /// an outline that is not a valid polygon.
   static CollisionRobot rigid(const Robot& robot);
   /// A W × H box centred on its reference point (`--robot-rect W H`); InvalidArgument unless
   /// both are finite and positive.
@@ -133,7 +134,8 @@ class CSPACE_EXPORT CollisionWorld {
   /// Whether `robot` at `pose` (radians) overlaps an obstacle or a wall, and what. A pose beyond
   /// the bounds collides with the bounds. FCL decides in doubles: a robot that exactly touches
   /// an obstacle (a contact of zero area) may be reported either way; clearance() is 0 there,
-  /// and relate() on the exact polygons tells touching from overlapping.
+  /// and relate() on the exact polygons tells touching from overlapping. InvalidArgument for a
+  /// pose that is not finite (here and in clearance() and motion_valid()).
   CollisionHit collides(const CollisionRobot& robot, const Pose2& pose) const;
   /// collides() for many poses: one verdict each, in order.
   std::vector<bool> collides(const CollisionRobot& robot, const std::vector<Pose2>& poses) const;

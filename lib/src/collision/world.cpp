@@ -274,6 +274,7 @@ std::shared_ptr<const CollisionRobot::Impl> robot_from(const std::string& name, 
 CollisionRobot CollisionRobot::rigid(const Robot& robot) {
   // (A chain is made by chain(); rigid robots keep their outline's convex pieces.)
   if (robot.is_point()) throw InvalidArgument("a collision robot needs an outline; '" + robot.name + "' is a point");
+  validate(PolygonWithHoles{robot.shape, {}}, robot.name);
   std::vector<std::vector<Point2>> rings;
   for (const CPolygon& piece : convex_pieces(CPolygonWithHoles(detail::to_cgal(robot.shape)))) rings.push_back(doubles(piece));
   return CollisionRobot(robot_from(robot.name, rings));
@@ -487,6 +488,10 @@ void require_rigid(const CollisionRobot& robot) {
   if (robot.is_chain()) throw InvalidArgument("a chain is placed by a ChainPose (base and joint angles), not a Pose2");
 }
 
+void require_finite(const Pose2& pose) {
+  if (!pose.position.allFinite() || !std::isfinite(pose.theta)) throw InvalidArgument("the pose is not finite");
+}
+
 }  // namespace
 
 namespace {
@@ -564,6 +569,7 @@ CollisionHit CollisionWorld::Impl::pieces_hit(std::vector<Part>& parts) const {
 
 CollisionHit CollisionWorld::collides(const CollisionRobot& robot, const Pose2& pose) const {
   require_rigid(robot);
+  require_finite(pose);
   std::vector<Part> parts = placed_pieces(robot.impl(), pose);
   return impl_->pieces_hit(parts);
 }
@@ -577,6 +583,7 @@ std::vector<bool> CollisionWorld::collides(const CollisionRobot& robot, const st
 
 Clearance CollisionWorld::clearance(const CollisionRobot& robot, const Pose2& pose) const {
   require_rigid(robot);
+  require_finite(pose);
   // One placement serves the collision test and the distances (a certified walk asks this at
   // every step).
   std::vector<Part> parts = placed_pieces(robot.impl(), pose);
@@ -847,6 +854,8 @@ MotionResult walk(MotionCheck mode, std::size_t steps, Bad bad, FreeStep free_st
 MotionResult CollisionWorld::motion_valid(const CollisionRobot& robot, const Pose2& a, const Pose2& b, MotionCheck mode,
                                           double resolution) const {
   require_rigid(robot);
+  require_finite(a);
+  require_finite(b);
   if (!(resolution > 0) || !std::isfinite(resolution)) throw InvalidArgument("the motion resolution must be positive");
   const double moved = (b.position - a.position).norm(), turned = std::fabs(turn_between(a.theta, b.theta));
   const std::size_t steps = discrete_steps(moved + 0.5 * turned, resolution);
