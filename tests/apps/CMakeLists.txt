@@ -165,6 +165,9 @@ cspace_app_test(bug.bug1_u --exit 0 --stdout "length 54," --stdout "H1 (5, 4)  L
   -- ${BUG} ${DATA}/bug-u.scene --algorithm bug1)
 cspace_app_test(bug.compare_spiral --exit 0 --stdout "shorter: Bug 1" -- ${BUG} compare ${DATA}/bug-spiral.scene)
 cspace_app_test(bug.compare_u --exit 0 --stdout "shorter: Bug 2" -- ${BUG} compare ${DATA}/bug-u.scene)
+# Coordinates beyond 2^53 (a review found the outside box's margin of 1 lost in doubles there).
+cspace_app_test(bug.huge_coordinates --exit 0 --stdout "Bug 2: no path: back at the hit point" --stdout "H1 (4, 2)"
+  -- ${BUG} ${PROJECT_SOURCE_DIR}/tests/data/bug-1e16.scene --start 1 2 --goal 8 2)
 # The scene's headings: translating apps refuse differing start and goal headings unless
 # --theta picks one; the overlap analysis looks at both.
 set(TURNING ${CMAKE_CURRENT_SOURCE_DIR}/../data/turning.scene)

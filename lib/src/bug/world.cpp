@@ -84,8 +84,11 @@ BugWorld::BugWorld(const Boundary& boundary, const Region& free) : boundary_(bou
   for (const BugRing& r : rings_) {
     for (const CPoint& v : r.v) box += v.bbox();
   }
-  const ExactBox2 big{{Decimal::from_double(std::floor(box.xmin()) - 1), Decimal::from_double(std::floor(box.ymin()) - 1)},
-                      {Decimal::from_double(std::ceil(box.xmax()) + 1), Decimal::from_double(std::ceil(box.ymax()) + 1)}};
+  // The margin of 1 added exactly (as decimals): in doubles it rounds away beyond 2^53, and the
+  // box's side would lie on the free region's.
+  const Decimal one(1);
+  const ExactBox2 big{{Decimal::from_double(std::floor(box.xmin())) - one, Decimal::from_double(std::floor(box.ymin())) - one},
+                      {Decimal::from_double(std::ceil(box.xmax())) + one, Decimal::from_double(std::ceil(box.ymax())) + one}};
   const Region outside = Region::box(big).subtracted(free);
   const auto& pieces = outside.impl().polygons;
   obstacle_rings_.assign(pieces.size(), {});
