@@ -135,8 +135,7 @@ World spiral() {
 
 // The worst case for preparing a map of rectangles: 9,000 rectangles (2 to 7 a side) on the
 // 1024 x 1024 map at positions in 1/64 units, so nearly every one brings new coordinates; the
-// compressed grid would be quadratic in them, so the free region's boundary is found by the
-// sweeps (O((n + b) log n)) instead of the cell tracing grid maps take.
+// grid of their coordinates is quadratic in them (the sweeps stay O((n + b) log n)).
 World scattered() {
   constexpr int kSide = 1024;
   Scene scene;

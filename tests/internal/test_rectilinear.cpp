@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
-// The free space of a box minus rectangles by the compressed grid (box_minus_rectangles) against
-// CGAL's Boolean operations (a sweep over an arrangement: no code shared with cell counting):
+// The free space of a box minus rectangles by cover-count sweeps (box_minus_rectangles) against
+// CGAL's Boolean operations (a sweep over an arrangement: no code shared with cover counting):
 // the same point set, the same polygons with holes, the same corners with the same wedges.
 #include "boundary/boundary.hpp"
 #include "detail/cobstacle.hpp"
@@ -77,19 +77,10 @@ void expect_same(const std::array<int, 4>& box, const std::vector<Polygon>& rect
   const Region oracle = frame.subtracted(Region::union_of(blocked));
   const auto expected_shapes = shapes(oracle);
   const auto expected_corners = corners(oracle);
-  for (const RectangleMethod method : {RectangleMethod::cells, RectangleMethod::sweep}) {
-    SCOPED_TRACE(method == RectangleMethod::cells ? "cells" : "sweep");
-    const std::optional<Region> from_scene = box_minus_rectangles(scene, method);
-    ASSERT_TRUE(from_scene.has_value());
-    EXPECT_EQ(shapes(*from_scene), expected_shapes);
-    EXPECT_EQ(corners(*from_scene), expected_corners);
-    const std::optional<Region> from_regions = box_minus_rectangles(frame, blocked, method);
-    ASSERT_TRUE(from_regions.has_value());
-    EXPECT_EQ(shapes(*from_regions), expected_shapes);
-    EXPECT_EQ(corners(*from_regions), expected_corners);
-    EXPECT_TRUE(from_regions->subtracted(oracle).empty());
-    EXPECT_TRUE(oracle.subtracted(*from_regions).empty());
-  }
+  const std::optional<Region> from_scene = box_minus_rectangles(scene);
+  ASSERT_TRUE(from_scene.has_value());
+  EXPECT_EQ(shapes(*from_scene), expected_shapes);
+  EXPECT_EQ(corners(*from_scene), expected_corners);
   const std::optional<Region> fast = box_minus_rectangles(frame, blocked);
   ASSERT_TRUE(fast.has_value());
   EXPECT_EQ(fast->components(), oracle.components());
@@ -141,9 +132,9 @@ TEST(BoxMinusRectangles, RandomOverlappingRectanglesWithDecimals) {
   }
 }
 
-TEST(BoxMinusRectangles, ScatteredRectanglesTakeTheSweep) {
-  // Rectangles at nearly all distinct coordinates (sixteenths): the compressed grid is
-  // quadratic, so the automatic choice is the sweep; overlapping, nested, crossing, touching.
+TEST(BoxMinusRectangles, ScatteredRectangles) {
+  // Rectangles at nearly all distinct coordinates (sixteenths): overlapping, nested, crossing,
+  // touching.
   std::mt19937_64 rng(23);
   for (int trial = 0; trial < 25; ++trial) {
     std::vector<Polygon> blocked;
@@ -159,15 +150,14 @@ TEST(BoxMinusRectangles, ScatteredRectanglesTakeTheSweep) {
 
 TEST(BoxMinusRectangles, DeclinesWhatItCannotDo) {
   // A triangle among the obstacles.
-  // Over the cell limit (where the automatic choice sweeps) the two agree.
+  // 400 disjoint squares on a diagonal: one polygon with 400 holes.
   std::vector<Region> spread;
   for (int i = 1; i <= 400; ++i) spread.emplace_back(rect(Decimal(i), Decimal(i), Decimal::parse("0.5"), Decimal::parse("0.5")));
   const auto swept = box_minus_rectangles(Region(rect(0, 0, 600, 600)), spread);
-  const auto counted = box_minus_rectangles(Region(rect(0, 0, 600, 600)), spread, RectangleMethod::cells);
-  ASSERT_TRUE(swept && counted);
+  ASSERT_TRUE(swept);
   EXPECT_EQ(swept->components(), 1u);
   EXPECT_EQ(swept->impl().polygons[0].number_of_holes(), 400u);
-  EXPECT_EQ(shapes(*swept), shapes(*counted));
+  EXPECT_EQ(shapes(*swept), shapes(Region(rect(0, 0, 600, 600)).subtracted(Region::union_of(spread))));
   // Not a rectangle as the workspace: a triangle.
   EXPECT_FALSE(box_minus_rectangles(Region(Polygon{{{Decimal(0), Decimal(0)}, {Decimal(9), Decimal(0)}, {Decimal(0), Decimal(9)}}}),
                                     {Region(rect(1, 1, 1, 1))})

@@ -334,13 +334,11 @@ CSpace build_cspace(const Scene& scene, const Polygon& robot, double theta_degre
   for (const Obstacle& o : scene.obstacles) {
     out.blocked.push_back(cobstacle_exact(oriented(to_cgal(o.shape)), reflected));
   }
-  {
-    // Grid maps and other scenes of rectangles in a rectangle (a box robot at a right angle
-    // keeps them rectangles): no Boolean operation.
-    if (auto quick = box_minus_rectangles(*workspace, out.blocked)) {
-      out.free = std::move(*quick);
-      return out;
-    }
+  // Grid maps and other scenes of rectangles in a rectangle (a box robot at a right angle keeps
+  // them rectangles): no Boolean operation.
+  if (auto quick = box_minus_rectangles(*workspace, out.blocked)) {
+    out.free = std::move(*quick);
+    return out;
   }
   if (scene.enclosures.empty() && workspace->components() == 1) {
     if (auto quick = box_with_disjoint_holes(workspace->impl().polygons[0].outer_boundary(), out.blocked)) {

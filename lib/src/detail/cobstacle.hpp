@@ -46,25 +46,16 @@ struct CSpace {
 /// enclosures (InvalidArgument otherwise, or for an invalid robot). With `blocked` false, a
 /// point's `blocked` may be left empty (when the free space is found without them).
 CSpace build_cspace(const Scene& scene, const Polygon& robot, double theta_degrees, bool blocked = true);
-/// How box_minus_rectangles() finds the free region (`automatic` outside tests).
-enum class RectangleMethod {
-  automatic,  ///< cells when the compressed grid has at most 256 (n + 64) cells (2^26 at most), else sweep
-  cells,      ///< the covered cells counted by a difference array, the free cells' outline traced: O(n log n + cells)
-  sweep,      ///< the boundary by two sweeps with cover counts in segment trees: O((n + b) log n), b its pieces
-};
 /// `workspace` minus the union of `blocked`, when the workspace is one axis-aligned rectangle
-/// and every polygon of `blocked` is one too, on the compressed grid of the rectangles' distinct
-/// coordinates, in the form CGAL's Boolean operations give. Nothing when the input does not
-/// qualify.
+/// and every polygon of `blocked` is one too: the boundary by two sweeps over the rectangles'
+/// distinct coordinates, O((n + b) log n) for b boundary pieces, in the form CGAL's Boolean
+/// operations give (without the straight vertices CGAL keeps where rectangles meet along a
+/// line). Nothing when the input does not qualify.
 std::optional<Region> box_minus_rectangles(const Region& workspace, const std::vector<Region>& blocked);
-/// The same by the given method (for tests).
-std::optional<Region> box_minus_rectangles(const Region& workspace, const std::vector<Region>& blocked, RectangleMethod method);
 /// The same for a point in a scene whose workspace (bounds and at most one enclosure) is a
 /// rectangle and whose obstacles are rectangles, read from the decimals: no exact polygon is
 /// built for the obstacles, only exact numbers for their distinct coordinates.
 std::optional<Region> box_minus_rectangles(const Scene& scene);
-/// The same by the given method (for tests).
-std::optional<Region> box_minus_rectangles(const Scene& scene, RectangleMethod method);
 /// The sum of two oriented polygons with holes by the given method.
 Region minkowski_sum_exact(const CPolygonWithHoles& a, const CPolygonWithHoles& b,
                            MinkowskiMethod method);
