@@ -151,6 +151,19 @@ World scattered() {
   return World{"scattered", std::move(scene), {}};
 }
 
+// The sweeps' own worst case: 90 horizontal and 90 vertical bars across the whole map, every
+// edge crossing every sweep line and the boundary a lattice of 8,100 holes (33,124 vertices).
+World bars() {
+  constexpr int kBars = 90, kSide = 4 * kBars + 4;
+  Scene scene;
+  scene.bounds = ExactBox2{{Decimal(0), Decimal(0)}, {Decimal(kSide), Decimal(kSide)}};
+  for (int i = 0; i < kBars; ++i) {
+    scene.obstacles.push_back({"h" + std::to_string(i), PolygonWithHoles{make_rectangle(1, 4 * i + 2, kSide - 2, 1), {}}});
+    scene.obstacles.push_back({"v" + std::to_string(i), PolygonWithHoles{make_rectangle(4 * i + 2, 1, 1, kSide - 2), {}}});
+  }
+  return World{"bars", std::move(scene), {}};
+}
+
 const World& world(int index) {
   static std::map<int, World> worlds;
   auto it = worlds.find(index);
@@ -161,7 +174,8 @@ const World& world(int index) {
             : index == 3 ? generated(false)
             : index == 4 ? generated(true)
             : index == 5 ? spiral()
-                         : scattered();
+            : index == 6 ? scattered()
+                         : bars();
   return worlds.emplace(index, std::move(w)).first->second;
 }
 
@@ -181,7 +195,7 @@ Engine build(const World& w, bool mesh, Pinches pinches) {
   return e;
 }
 
-const char* const kWorlds[] = {"arena", "den520d", "brc202d", "generated", "generated-sealed", "spiral", "scattered"};
+const char* const kWorlds[] = {"arena", "den520d", "brc202d", "generated", "generated-sealed", "spiral", "scattered", "bars"};
 
 // Arguments: world, engine (1 mesh, 0 graph). Everything before the first query. (Memory is
 // measured by the app, `visgraph MAP.poly --queries Q`, from the process's peak resident set: a
@@ -230,7 +244,7 @@ void BM_Queries(benchmark::State& state) {
 // The graph is left out on the generated maps: its build there takes minutes (O(n^2 log n)
 // with n > 30,000; see docs/performance.md).
 BENCHMARK(BM_Prepare)->ArgsProduct({{0, 1, 2, 3, 5}, {1}})->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_Prepare)->Args({6, 1})->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(BM_Prepare)->ArgsProduct({{6, 7}, {1}})->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(BM_Prepare)->ArgsProduct({{0, 1, 2, 5}, {0}})->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(BM_Queries)->ArgsProduct({{0, 1, 2, 3, 4, 5}, {1}, {0, 1}})->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(BM_Queries)->ArgsProduct({{0, 1, 2, 5}, {0}, {1}})->Unit(benchmark::kMillisecond)->Iterations(1);
