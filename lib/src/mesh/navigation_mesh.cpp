@@ -201,8 +201,9 @@ std::optional<double> exact_double(const Decimal& d) {
 // query after query: an ExactNode's GMP numbers cost allocations to make and to free). In a mesh
 // whose vertices are all doubles exactly, a start and goal that are doubles too (cell centres,
 // integers) skip the rationals: every predicate and distance then reads the doubles only, and
-// exact_length() takes the rationals from the doubles. A point that is not a double would need
-// the other's rationals, so both points take this path or neither does.
+// exact_length() takes the rationals from the doubles. Otherwise both points get rationals: the
+// exact stages would compute a doubles-only point's rationals (with_rationals) at every call
+// that pairs it with a rational one.
 void query_nodes(const ExactPoint2& start, const ExactPoint2& goal, bool doubles_mesh, detail::ExactNode& s, detail::ExactNode& t) {
   const std::optional<double> c[4] = {exact_double(start.x), exact_double(start.y), exact_double(goal.x), exact_double(goal.y)};
   if (!(doubles_mesh && c[0] && c[1] && c[2] && c[3])) {
