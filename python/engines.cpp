@@ -241,13 +241,15 @@ void bind_paths(py::module_& m) {
           "PointQuery, (start, goal) pairs or 4-tuples. A list of ShortestPath, in order.");
 
   py::class_<NavigationMeshOptions> nopt(m, "NavigationMeshOptions", "What to build a NavigationMesh for.");
-  nopt.def(py::init([](std::optional<Polygon> robot, double theta, Pinches pinches) {
-             return NavigationMeshOptions{std::move(robot), theta, pinches};
+  nopt.def(py::init([](std::optional<Polygon> robot, double theta, Pinches pinches, bool line_of_sight) {
+             return NavigationMeshOptions{std::move(robot), theta, pinches, line_of_sight};
            }),
-           "robot"_a = py::none(), "theta_degrees"_a = 0.0, "pinches"_a = Pinches::open);
+           "robot"_a = py::none(), "theta_degrees"_a = 0.0, "pinches"_a = Pinches::open, "line_of_sight"_a = true);
   def_field(nopt, "robot", &NavigationMeshOptions::robot, "C-space mode: plan for this robot's reference point (None: a point).");
   def_field(nopt, "theta_degrees", &NavigationMeshOptions::theta_degrees, "Robot heading, degrees.");
   def_field(nopt, "pinches", &NavigationMeshOptions::pinches, "Pinches open or closed.");
+  def_field(nopt, "line_of_sight", &NavigationMeshOptions::line_of_sight,
+            "Walk the straight segment's triangles before searching (False: every query runs the interval search).");
 
   py::class_<NavigationMesh> mesh(m, "NavigationMesh",
                                   "The free region as a constrained Delaunay triangulation, searched with Polyanya "
@@ -258,12 +260,13 @@ void bind_paths(py::module_& m) {
              return std::make_unique<NavigationMesh>(scene, options);
            }),
            "scene"_a, "options"_a = NavigationMeshOptions{}, "Builds the mesh (GIL released). InvalidArgument for an invalid scene or robot.")
-      .def(py::init([](const Scene& scene, std::optional<Polygon> robot, double theta, Pinches pinches) {
-             const NavigationMeshOptions options{std::move(robot), theta, pinches};
+      .def(py::init([](const Scene& scene, std::optional<Polygon> robot, double theta, Pinches pinches, bool line_of_sight) {
+             const NavigationMeshOptions options{std::move(robot), theta, pinches, line_of_sight};
              py::gil_scoped_release unlocked;
              return std::make_unique<NavigationMesh>(scene, options);
            }),
            "scene"_a, py::kw_only(), "robot"_a = py::none(), "theta_degrees"_a = 0.0, "pinches"_a = Pinches::open,
+           "line_of_sight"_a = true,
            "Builds the mesh with the options as keywords.")
       .def("vertex_count", &NavigationMesh::vertex_count, "Mesh vertices (where the free region's boundary turns).")
       .def("triangle_count", &NavigationMesh::triangle_count, "Triangles of the free region.")

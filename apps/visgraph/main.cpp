@@ -169,7 +169,7 @@ int main(int argc, char** argv) {
   cspace::apps::RobotOptions robot_options;
   std::optional<double> theta;
   unsigned threads = 0;
-  bool json = false, show_graph = false;
+  bool json = false, show_graph = false, no_line_of_sight = false;
   app.add_option("SCENE", scene_path, "scene file (.scene, .wkt or .poly)")->required()->check(cspace::apps::file_name());
   app.add_option("--start", start_xy, "start point (default: the scene's start)")
       ->expected(2)->type_name("X Y")->check(cspace::apps::decimal_number());
@@ -191,6 +191,7 @@ int main(int argc, char** argv) {
   app.add_option("--threads", threads, "threads that build the graph: 0 = one per core, 1 = no extra threads")
       ->check(cspace::apps::whole_number(0, 256));
   app.add_option("--svg", svg_path, "draw obstacles, the path (and the robot along it) to this SVG file")->check(cspace::apps::file_name());
+  app.add_flag("--no-line-of-sight", no_line_of_sight, "mesh engine: search every query (no straight-segment walk first)");
   app.add_flag("--show-graph", show_graph, "draw the graph's edges (or the mesh's triangles) in the SVG");
   app.add_flag("--json", json, "print JSON instead of text");
 
@@ -202,6 +203,7 @@ int main(int argc, char** argv) {
     if (mesh && (method_text != "sweep" || search_text != "astar" || threads != 0)) {
       throw cspace::apps::UsageError("--method, --search and --threads are the graph engine's: give --engine graph");
     }
+    if (!mesh && no_line_of_sight) throw cspace::apps::UsageError("--no-line-of-sight is the mesh engine's: drop --engine graph");
     // The file's start or goal is checked only when it is the one used.
     Scene scene = read_scene_file(scene_path, std::nullopt, ReadOptions{!many && start_xy.empty(), !many && goal_xy.empty()});
     std::vector<PointQuery> queries;
@@ -224,7 +226,7 @@ int main(int argc, char** argv) {
     const Pinches pinches = *pinches_from_string(pinches_text);  // CLI checked the name
     const SearchAlgorithm search = search_text == "dijkstra" ? SearchAlgorithm::dijkstra : SearchAlgorithm::astar;
     VisibilityOptions graph_options{method, std::nullopt, heading, threads, pinches};
-    NavigationMeshOptions mesh_options{std::nullopt, heading, pinches};
+    NavigationMeshOptions mesh_options{std::nullopt, heading, pinches, !no_line_of_sight};
     if (!robot.is_point()) graph_options.robot = mesh_options.robot = robot.shape;
     const std::size_t resident_before = resident_bytes();
     const Engine engine(scene, mesh, graph_options, mesh_options, search);

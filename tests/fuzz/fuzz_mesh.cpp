@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // libFuzzer target: small ASCII grids as polygon maps (pinches, pockets, long walls), searched by
-// the navigation mesh and by the visibility graph, both pinch models, on queries taken from the
+// the navigation mesh (with and without its line-of-sight walk) and by the visibility graph,
+// both pinch models, on queries taken from the
 // input's bytes. Any difference in status or length aborts (the graph is the oracle).
 #include <cspace/error.hpp>
 #include <cspace/grid.hpp>
@@ -29,13 +30,16 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
                         cspace::Decimal(y / 2) + (y % 2 ? half : cspace::Decimal(0))});
     }
     for (const cspace::Pinches pinches : {cspace::Pinches::open, cspace::Pinches::closed}) {
-      const cspace::NavigationMesh mesh(scene, {{}, 0.0, pinches});
+      // The mesh with its line-of-sight walk and without (the interval search on every query).
+      const cspace::NavigationMesh mesh(scene, {{}, 0.0, pinches}), search_only(scene, {{}, 0.0, pinches, false});
       const cspace::VisibilityGraph graph(scene, {cspace::VisibilityMethod::sweep, {}, 0.0, 1, pinches});
       for (std::size_t i = 0; i + 1 < points.size(); ++i) {
-        const cspace::ShortestPath m = mesh.shortest_path(points[i], points[i + 1]);
         const cspace::ShortestPath g = graph.shortest_path(points[i], points[i + 1]);
-        if (m.status != g.status) std::abort();
-        if (g.status == cspace::PathStatus::found && std::fabs(m.length - g.length) > 1e-9 * std::max(1.0, g.length)) std::abort();
+        for (const cspace::NavigationMesh* engine : {&mesh, &search_only}) {
+          const cspace::ShortestPath m = engine->shortest_path(points[i], points[i + 1]);
+          if (m.status != g.status) std::abort();
+          if (g.status == cspace::PathStatus::found && std::fabs(m.length - g.length) > 1e-9 * std::max(1.0, g.length)) std::abort();
+        }
       }
     }
   } catch (const cspace::Error&) {

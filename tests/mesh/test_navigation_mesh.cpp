@@ -96,17 +96,37 @@ std::vector<ExactPoint2> query_points(std::mt19937_64& rng, const VisibilityGrap
   return points;
 }
 
-// Every pair of a few query points, both engines, one pinch model.
-int compare_on(const Scene& s, Pinches pinches, std::mt19937_64& rng, int count, const std::string& what) {
+// A path the mesh's line-of-sight walk found (no search node expanded) is the straight segment,
+// and the graph's shortest path is as long: the walk is right to say the segment is free.
+// Returns 1 for such a path.
+int check_line_of_sight(const ShortestPath& mesh, const ShortestPath& graph, const ExactPoint2& a, const ExactPoint2& b, const std::string& what) {
+  if (mesh.status != PathStatus::found || mesh.settled != 0) return 0;
+  if (a == b) return 0;  // answered before any walk
+  EXPECT_EQ(mesh.points.size(), 2u) << what;
+  EXPECT_GE(mesh.query_edges, 1u) << what;  // the triangles crossed
+  EXPECT_NEAR(graph.length, std::hypot(b.x.to_double() - a.x.to_double(), b.y.to_double() - a.y.to_double()), 1e-9 * std::max(1.0, graph.length)) << what;
+  return 1;
+}
+
+// Every pair of a few query points, both engines (the mesh with and without the line-of-sight
+// walk), one pinch model. Adds to `straight` the paths the walk found.
+int compare_on(const Scene& s, Pinches pinches, std::mt19937_64& rng, int count, const std::string& what, int& straight) {
   const VisibilityGraph graph(s, {VisibilityMethod::sweep, {}, 0.0, 1, pinches});
-  const NavigationMesh mesh(s, {{}, 0.0, pinches});
+  const NavigationMesh mesh(s, {{}, 0.0, pinches}), search_only(s, {{}, 0.0, pinches, false});
   const std::vector<ExactPoint2> points = query_points(rng, graph, extent(s), count);
   int found = 0;
   for (std::size_t i = 0; i + 1 < points.size(); i += 2) {
     const ShortestPath g = graph.shortest_path(points[i], points[i + 1]);
     const ShortestPath m = mesh.shortest_path(points[i], points[i + 1]);
-    expect_same(m, g, what + " query " + std::to_string(i / 2) + " (" + points[i].x.to_string() + ", " + points[i].y.to_string() +
-                          ") -> (" + points[i + 1].x.to_string() + ", " + points[i + 1].y.to_string() + ")\n" + format_scene(s));
+    const ShortestPath o = search_only.shortest_path(points[i], points[i + 1]);
+    const std::string query = what + " query " + std::to_string(i / 2) + " (" + points[i].x.to_string() + ", " + points[i].y.to_string() +
+                              ") -> (" + points[i + 1].x.to_string() + ", " + points[i + 1].y.to_string() + ")\n" + format_scene(s);
+    expect_same(m, g, query);
+    expect_same(o, g, query + " (search only)");
+    straight += check_line_of_sight(m, g, points[i], points[i + 1], query);
+    if (o.status == PathStatus::found && !(points[i] == points[i + 1])) {
+      EXPECT_GT(o.query_edges, 0u) << query;  // the search ran
+    }
     found += g.status == PathStatus::found;
     if (::testing::Test::HasFatalFailure()) return found;
   }
@@ -115,14 +135,14 @@ int compare_on(const Scene& s, Pinches pinches, std::mt19937_64& rng, int count,
 
 TEST(NavigationMesh, SameLengthsAsTheVisibilityGraphOnRandomScenes) {
   std::mt19937_64 rng(16);
-  int found = 0, closed_differs = 0;
+  int found = 0, closed_differs = 0, straight = 0;
   const int n = test::trials(240);
   for (int trial = 0; trial < n; ++trial) {
     const Scene s = trial % 3 == 0   ? test::random_scene(rng, trial / 3)
                     : trial % 3 == 1 ? random_grid_scene(rng, 6 + trial % 7, 5 + trial % 5, 0.3 + 0.05 * (trial % 4))
                                      : holes_scene(rng, trial);
     for (const Pinches pinches : {Pinches::open, Pinches::closed}) {
-      found += compare_on(s, pinches, rng, 16, "trial " + std::to_string(trial) + " pinches " + to_string(pinches));
+      found += compare_on(s, pinches, rng, 16, "trial " + std::to_string(trial) + " pinches " + to_string(pinches), straight);
       if (HasFatalFailure()) return;
     }
     // The two models differ somewhere (grids have pinches): the same query, both models.
@@ -143,6 +163,9 @@ TEST(NavigationMesh, SameLengthsAsTheVisibilityGraphOnRandomScenes) {
   }
   EXPECT_GT(found, 15 * n);
   EXPECT_GT(closed_differs, n / 16);
+  // The walk answers a good share of the queries, and not all of them (many need a bend).
+  EXPECT_GT(straight, 3 * n);
+  EXPECT_LT(straight, found);
 }
 
 TEST(NavigationMesh, ClosedPinchGraphSweepAgreesWithTheNaiveOracle) {
@@ -204,14 +227,20 @@ TEST(NavigationMesh, ShippedWorldsGiveTheGraphsLengths) {
         for (const double theta : {0.0, 30.0}) {
           if (!robot && theta != 0.0) continue;
           const VisibilityGraph graph(s, {VisibilityMethod::sweep, robot, theta, 1, pinches});
-          const NavigationMesh mesh(s, {robot, theta, pinches});
+          const NavigationMesh mesh(s, {robot, theta, pinches}), search_only(s, {robot, theta, pinches, false});
           const std::string what = path + " pinches " + to_string(pinches) + (robot ? " robot at " + std::to_string(theta) : " point");
-          if (s.start && s.goal) expect_same(mesh.shortest_path(s.start->position, s.goal->position), graph.shortest_path(s.start->position, s.goal->position), what);
+          if (s.start && s.goal) {
+            const ShortestPath g = graph.shortest_path(s.start->position, s.goal->position);
+            expect_same(mesh.shortest_path(s.start->position, s.goal->position), g, what);
+            expect_same(search_only.shortest_path(s.start->position, s.goal->position), g, what + " (search only)");
+          }
           const Box2 box = extent(s);
           std::uniform_real_distribution<double> x(box.min.x(), box.max.x()), y(box.min.y(), box.max.y());
           for (int q = 0; q < 12; ++q) {
             const ExactPoint2 a{test::decimal(x(rng), 2), test::decimal(y(rng), 2)}, b{test::decimal(x(rng), 2), test::decimal(y(rng), 2)};
-            expect_same(mesh.shortest_path(a, b), graph.shortest_path(a, b), what + " query " + std::to_string(q));
+            const ShortestPath g = graph.shortest_path(a, b);
+            expect_same(mesh.shortest_path(a, b), g, what + " query " + std::to_string(q));
+            expect_same(search_only.shortest_path(a, b), g, what + " query " + std::to_string(q) + " (search only)");
             if (HasFatalFailure()) return;
           }
         }
@@ -227,14 +256,17 @@ TEST(NavigationMesh, MovingAiArenaScenariosAgreeWithTheGraph) {
   const Scene s = polygon_map(grid);
   const std::vector<Scenario> scenarios = parse_scenarios(read_text_file(kTestData + "/movingai/arena.map.scen"));
   ASSERT_GT(scenarios.size(), 100u);
-  int same_path = 0;
+  int same_path = 0, straight = 0;
   for (const Pinches pinches : {Pinches::open, Pinches::closed}) {
     const VisibilityGraph graph(s, {VisibilityMethod::sweep, {}, 0.0, 0, pinches});
-    const NavigationMesh mesh(s, {{}, 0.0, pinches});
+    const NavigationMesh mesh(s, {{}, 0.0, pinches}), search_only(s, {{}, 0.0, pinches, false});
     for (const Scenario& sc : scenarios) {
       const ExactPoint2 a = cell_centre(grid, sc.start), b = cell_centre(grid, sc.goal);
       const ShortestPath g = graph.shortest_path(a, b), m = mesh.shortest_path(a, b);
-      expect_same(m, g, "scenario " + a.x.to_string() + " " + a.y.to_string() + " -> " + b.x.to_string() + " " + b.y.to_string());
+      const std::string what = "scenario " + a.x.to_string() + " " + a.y.to_string() + " -> " + b.x.to_string() + " " + b.y.to_string();
+      expect_same(m, g, what);
+      expect_same(search_only.shortest_path(a, b), g, what + " (search only)");
+      straight += check_line_of_sight(m, g, a, b, what);
       EXPECT_EQ(g.status, PathStatus::found);
       // The same path: the same double exactly (the mesh rounds half-integer paths in
       // double-double arithmetic, the graph always with MPFR).
@@ -250,6 +282,7 @@ TEST(NavigationMesh, MovingAiArenaScenariosAgreeWithTheGraph) {
     }
   }
   EXPECT_GT(same_path, 200);
+  EXPECT_GT(straight, 100);  // of 320 (160 a model): the arena is open
 }
 
 TEST(NavigationMesh, RegressionsFromTheAdversarialReview) {
@@ -278,11 +311,13 @@ TEST(NavigationMesh, RegressionsFromTheAdversarialReview) {
     const ExactPoint2 a{Decimal::parse(c.sx), Decimal::parse(c.sy)}, b{Decimal::parse(c.gx), Decimal::parse(c.gy)};
     for (const Pinches p : {Pinches::open, Pinches::closed}) {
       const VisibilityGraph graph(s, {VisibilityMethod::sweep, robot, c.box ? 30.0 : 0.0, 1, p});
-      const NavigationMesh mesh(s, {robot, c.box ? 30.0 : 0.0, p});
-      const ShortestPath g = graph.shortest_path(a, b);
-      ASSERT_EQ(g.status, PathStatus::found) << c.scene;
-      expect_same(mesh.shortest_path(a, b), g, c.scene);
-      expect_same(mesh.shortest_path(b, a), graph.shortest_path(b, a), std::string(c.scene) + " backwards");
+      for (const bool line_of_sight : {true, false}) {
+        const NavigationMesh mesh(s, {robot, c.box ? 30.0 : 0.0, p, line_of_sight});
+        const ShortestPath g = graph.shortest_path(a, b);
+        ASSERT_EQ(g.status, PathStatus::found) << c.scene;
+        expect_same(mesh.shortest_path(a, b), g, c.scene);
+        expect_same(mesh.shortest_path(b, a), graph.shortest_path(b, a), std::string(c.scene) + " backwards");
+      }
     }
   }
 }

@@ -24,6 +24,11 @@ struct NavigationMeshOptions {
   std::optional<Polygon> robot;
   double theta_degrees = 0.0;        ///< robot heading, degrees
   Pinches pinches = Pinches::open;   ///< where two obstacles meet at a point: open or closed
+  /// Before searching, walk the triangles the straight segment from start to goal crosses; when
+  /// it stays in the free region it is the path, and no search runs. Costs the triangles
+  /// crossed (exact orientations only); off, every query runs the interval search (for
+  /// measuring the search alone).
+  bool line_of_sight = true;
 };
 
 /// The free region of a scene as a navigation mesh, for any-angle shortest paths without a
@@ -72,7 +77,9 @@ class CSPACE_EXPORT NavigationMesh {
   /// The shortest path from `start` to `goal` in the closed free region, under the mesh's pinch
   /// model. Statuses as VisibilityGraph::shortest_path(): start_blocked / goal_blocked (naming
   /// the obstacle), start_outside / goal_outside, no_path; points on the boundary are accepted.
-  /// `settled` counts the search nodes expanded, `query_edges` those generated.
+  /// `settled` counts the search nodes expanded, `query_edges` those generated; a path found by
+  /// the line-of-sight walk (NavigationMeshOptions::line_of_sight) has settled 0 and
+  /// query_edges the triangles crossed.
   ShortestPath shortest_path(const ExactPoint2& start, const ExactPoint2& goal) const;
 
   struct Impl;  ///< private

@@ -227,6 +227,7 @@ void query_nodes(const ExactPoint2& start, const ExactPoint2& goal, bool doubles
 struct NavigationMesh::Impl {
   std::unique_ptr<detail::QueryRegion> region;
   Pinches pinches = Pinches::open;
+  bool line_of_sight = true;
   mesh::Mesh mesh;
   std::unique_ptr<Locator> locator;
   bool doubles = false;  // every vertex's coordinates are doubles exactly
@@ -264,6 +265,7 @@ NavigationMesh::NavigationMesh(const Scene& scene, const NavigationMeshOptions& 
   const auto t0 = Clock::now();
   Impl& m = *impl_;
   m.pinches = options.pinches;
+  m.line_of_sight = options.line_of_sight;
   m.region = std::make_unique<detail::QueryRegion>(scene, options.robot, options.theta_degrees);
   const auto t1 = Clock::now();
   const detail::Boundary& outline = m.region->outline();
@@ -345,7 +347,17 @@ ShortestPath NavigationMesh::shortest_path(const ExactPoint2& start, const Exact
   }
   const auto t1 = Clock::now();
   // Different connected parts: no path, without a search (which would sweep the whole part).
-  const mesh::Found found = mesh::connected(m.mesh, from, to) ? mesh::search(m.mesh, points, from, to, m.pinches == Pinches::open) : mesh::Found{};
+  mesh::Found found;
+  if (mesh::connected(m.mesh, from, to)) {
+    std::size_t crossed = 0;
+    if (m.line_of_sight && mesh::line_of_sight(m.mesh, points, from, crossed) > 0) {
+      found.reached = true;
+      found.points = {points.start(), points.goal()};
+      found.generated = crossed;
+    } else {
+      found = mesh::search(m.mesh, points, from, to, m.pinches == Pinches::open);
+    }
+  }
   result.search_seconds = seconds_since(t1);
   result.settled = found.expanded;
   result.query_edges = found.generated;

@@ -179,6 +179,53 @@ Place place_in(const Mesh& mesh, const Points& points, int t, int p) {
   return place;
 }
 
+int line_of_sight(const Mesh& mesh, const Points& points, const Place& start, std::size_t& crossed) {
+  const int s = points.start(), g = points.goal();
+  crossed = 0;
+  if (start.kind == Place::Kind::vertex) return -1;
+  auto tri = [&](int t) -> const Triangle& { return mesh.tris[static_cast<std::size_t>(t)]; };
+  // The walk holds a triangle t and the edge it leaves t through, `exit`: the segment's line
+  // crosses that edge's interior with the edge's first end (v[exit + 1]) on its right and the
+  // second on its left. The goal lies in the closed t unless it is strictly beyond that edge.
+  int t = start.tri, exit = -1;
+  if (start.kind == Place::Kind::face) {
+    int o[3];
+    for (int k = 0; k < 3; ++k) o[k] = points.orient(s, g, tri(t).v[k]);
+    for (int k = 0; k < 3; ++k) {
+      if (o[next(k)] < 0 && o[prev(k)] > 0) exit = k;
+    }
+    if (exit < 0) return -1;  // the line meets a vertex ahead
+  } else {
+    // Inside edge `index` of t: the goal's side of it names the triangle the segment enters,
+    // which it enters as through that edge (its first end then lies on the segment's left).
+    int e = start.index;
+    const Triangle& tr = tri(t);
+    const int side = points.orient(tr.v[next(e)], tr.v[prev(e)], g);
+    if (side == 0) return -1;  // along the edge's line
+    if (side < 0) {
+      if (tr.nb[e] < 0) return 0;  // straight into the obstacle behind a boundary edge
+      t = tr.nb[e];
+      e = tr.nb_edge[e];
+    }
+    const int so = points.orient(s, g, tri(t).v[e]);
+    if (so == 0) return -1;
+    exit = so > 0 ? next(e) : prev(e);
+  }
+  for (;;) {
+    ++crossed;
+    const Triangle& tr = tri(t);
+    if (points.orient(tr.v[next(exit)], tr.v[prev(exit)], g) >= 0) return 1;  // the goal is in t
+    if (tr.nb[exit] < 0) return 0;  // the segment leaves the free region through a boundary edge
+    const int e = tr.nb_edge[exit];
+    t = tr.nb[exit];
+    // Entered through edge e, whose first end is now on the left and second on the right; the
+    // third vertex's side picks the edge to leave by.
+    const int so = points.orient(s, g, tri(t).v[e]);
+    if (so == 0) return -1;
+    exit = so > 0 ? next(e) : prev(e);
+  }
+}
+
 namespace {
 
 // A direction from a root: towards point p (sign +1) or away from it (sign -1).
