@@ -6,6 +6,7 @@
 
 #include "boundary/boundary.hpp"
 
+#include <cmath>
 #include <cstddef>
 #include <vector>
 
@@ -37,6 +38,7 @@ struct Mesh {
   std::vector<int> sector_start;  // per vertex, into sector_first (vertices + 1 entries)
   std::vector<int> sector_first;  // fan index where each sector begins (it ends where the next does)
   std::vector<char> corner;       // per vertex: a path may bend here (a convex corner, or a pinch)
+  std::vector<double> xy;         // per vertex its doubles x, y, side by side (the predicates' fast path reads these)
   std::vector<char> halves;       // per vertex: small_halves() of its coordinates
   bool all_halves = false;        // every vertex has small_halves() coordinates
   std::vector<char> pinch;        // per vertex: two or more sectors
@@ -56,33 +58,59 @@ struct Mesh {
 class Points {
  public:
   Points(const Mesh& mesh, const ExactNode& start, const ExactNode& goal)
-      : nodes_(mesh.nodes->data()), halves_(mesh.halves.data()), n_(mesh.vertices()), start_(start), goal_(goal),
-        start_halves_(small_halves(start)), goal_halves_(small_halves(goal)),
+      : nodes_(mesh.nodes->data()), xy_(mesh.xy.data()), halves_(mesh.halves.data()), n_(mesh.vertices()), start_(start), goal_(goal),
+        q_{start.x, start.y, goal.x, goal.y}, start_halves_(small_halves(start)), goal_halves_(small_halves(goal)),
         all_halves_(mesh.all_halves && start_halves_ && goal_halves_) {}
   const ExactNode& operator[](int i) const { return i < n_ ? nodes_[i] : (i == n_ ? start_ : goal_); }
   int start() const { return n_; }
   int goal() const { return n_ + 1; }
+  /// Point i's doubles x, y.
+  const double* xy(int i) const { return i < n_ ? xy_ + 2 * static_cast<std::ptrdiff_t>(i) : q_ + 2 * (i - n_); }
   /// Sign of the turn a -> b -> c: +1 left, -1 right, 0 collinear (exact).
   [[gnu::always_inline]] int orient(int a, int b, int c) const {
     if (all_halves_ || (halves(a) && halves(b) && halves(c))) {
       // Exact as computed (see small_halves()).
-      const ExactNode& p = (*this)[a];
-      const ExactNode& q = (*this)[b];
-      const ExactNode& r = (*this)[c];
-      const double d = (q.x - p.x) * (r.y - p.y) - (q.y - p.y) * (r.x - p.x);
+      const double* p = xy(a);
+      const double* q = xy(b);
+      const double* r = xy(c);
+      const double d = (q[0] - p[0]) * (r[1] - p[1]) - (q[1] - p[1]) * (r[0] - p[0]);
       return d > 0 ? 1 : (d < 0 ? -1 : 0);
     }
     return filtered_orient(a, b, c);
+  }
+  /// a - b as exact_delta() gives it (for half-integer points the doubles' difference is exact).
+  [[gnu::always_inline]] void delta(int a, int b, double& dx, double& dy) const {
+    if (all_halves_ || (halves(a) && halves(b))) {
+      const double* p = xy(a);
+      const double* q = xy(b);
+      dx = p[0] - q[0];
+      dy = p[1] - q[1];
+      return;
+    }
+    exact_delta((*this)[a], (*this)[b], dx, dy);
+  }
+  /// |a - b| as exact_distance() gives it.
+  double distance(int a, int b) const {
+    if (all_halves_ || (halves(a) && halves(b))) {
+      // Differences are multiples of 1/2 below 2^26: the squares neither under- nor overflow,
+      // as exact_distance() requires of this formula.
+      double dx, dy;
+      delta(a, b, dx, dy);
+      return std::sqrt(dx * dx + dy * dy);
+    }
+    return exact_distance((*this)[a], (*this)[b]);
   }
 
  private:
   int filtered_orient(int a, int b, int c) const;
   bool halves(int i) const { return i < n_ ? halves_[i] != 0 : (i == n_ ? start_halves_ : goal_halves_); }
   const BoundaryNode* nodes_;
+  const double* xy_;
   const char* halves_;
   int n_;
   const ExactNode& start_;
   const ExactNode& goal_;
+  double q_[4];  // the start's and the goal's doubles
   bool start_halves_, goal_halves_;
   bool all_halves_;  // every point has small_halves() coordinates: no per-point check
 };
@@ -118,8 +146,9 @@ struct Found {
   std::size_t expanded = 0, generated = 0;
 };
 
-/// Polyanya's search from the start to the goal of `points`, placed at `start` and `goal`.
-/// `open_pinches`: a path may go through a pinch from one sector into another.
-Found search(const Mesh& mesh, const Points& points, const Place& start, const Place& goal, bool open_pinches);
+/// Polyanya's search from the start to the goal of `points`, placed at `start` and `goal`, into
+/// `found` (its points buffer reused). `open_pinches`: a path may go through a pinch from one
+/// sector into another.
+void search(const Mesh& mesh, const Points& points, const Place& start, const Place& goal, bool open_pinches, Found& found);
 
 }  // namespace cspace::detail::mesh

@@ -232,10 +232,79 @@ struct NavigationMesh::Impl {
   std::unique_ptr<Locator> locator;
   bool doubles = false;  // every vertex's coordinates are doubles exactly
   double build_seconds = 0, mesh_seconds = 0;
+  // Buckets over the mesh's bounding box, each with a free triangle at or near its centre: where
+  // a query point's walk starts (CGAL's locate from the last point found cost more than the
+  // rest of a short query).
+  struct Buckets {
+    double x0 = 0, y0 = 0, sx = 1, sy = 1;  // lower left corner, buckets per unit
+    int nx = 0, ny = 0;
+    std::vector<int> seed;  // per bucket, row by row: a free triangle, or -1
+    int at(double x, double y) const {
+      // Clamped in doubles first: a point far outside (or a huge coordinate) must not overflow.
+      double fx = (x - x0) * sx, fy = (y - y0) * sy;
+      fx = fx >= 0 ? std::min(fx, nx - 1.0) : 0.0;
+      fy = fy >= 0 ? std::min(fy, ny - 1.0) : 0.0;
+      return static_cast<int>(fy) * nx + static_cast<int>(fx);
+    }
+  } buckets;
+
+  void build_buckets() {
+    const auto& nodes = *mesh.nodes;
+    if (mesh.tris.empty()) return;
+    double x0 = nodes[0].x, y0 = nodes[0].y, x1 = x0, y1 = y0;
+    for (const auto& n : nodes) {
+      x0 = std::min(x0, n.x), y0 = std::min(y0, n.y), x1 = std::max(x1, n.x), y1 = std::max(y1, n.y);
+    }
+    const double w = x1 - x0, h = y1 - y0;
+    if (!(w > 0 && h > 0 && std::isfinite(w) && std::isfinite(h))) return;
+    // About one bucket for two triangles, shaped like the box.
+    const double cells = std::clamp(static_cast<double>(mesh.tris.size()) / 2, 1.0, 1048576.0);
+    const int nx = static_cast<int>(std::clamp(std::round(std::sqrt(cells * w / h)), 1.0, cells));
+    const int ny = static_cast<int>(std::clamp(std::round(cells / nx), 1.0, cells));
+    buckets.x0 = x0, buckets.y0 = y0, buckets.nx = nx, buckets.ny = ny;
+    buckets.sx = nx / w, buckets.sy = ny / h;
+    buckets.seed.assign(static_cast<std::size_t>(nx) * static_cast<std::size_t>(ny), -1);
+    // Row by row, snaking, so each locate walks from the last one's face.
+    for (int iy = 0; iy < ny; ++iy) {
+      for (int k = 0; k < nx; ++k) {
+        const int ix = iy % 2 ? nx - 1 - k : k;
+        const double x = x0 + (ix + 0.5) * w / nx, y = y0 + (iy + 0.5) * h / ny;
+        buckets.seed[static_cast<std::size_t>(iy) * static_cast<std::size_t>(nx) + static_cast<std::size_t>(ix)] = locator->near(x, y);
+      }
+    }
+  }
+
+  // Walks from the point's bucket's triangle towards it, across any edge it lies strictly
+  // beyond (exact orientations), to a triangle that holds it: the place, or tri -1 when the
+  // walk meets the boundary or goes on too long (the point may still be free: the caller looks
+  // further).
+  mesh::Place walk(const mesh::Points& points, int p) const {
+    if (buckets.seed.empty()) return {};
+    const detail::ExactNode& q = points[p];
+    int t = buckets.seed[static_cast<std::size_t>(buckets.at(q.x, q.y))];
+    int from = -1;  // the triangle just left: not straight back
+    for (int step = 0; t >= 0 && step < 256; ++step) {
+      const mesh::Triangle& tr = mesh.tris[static_cast<std::size_t>(t)];
+      int beyond = -1;
+      for (int j = 0; j < 3; ++j) {
+        const int k = (j + step) % 3;  // the first edge tried turns round: no cycling on one pattern
+        if (tr.nb[k] == from && from >= 0) continue;
+        if (points.orient(tr.v[(k + 1) % 3], tr.v[(k + 2) % 3], p) < 0) {
+          beyond = k;
+          break;
+        }
+      }
+      if (beyond < 0) return mesh::place_in(mesh, points, t, p);
+      from = t;
+      t = tr.nb[beyond];
+    }
+    return {};
+  }
 
   // The exact place of point id `p` of `points` in the mesh, or kind face with tri -1 when it
   // is not in the closed free region.
   mesh::Place place(const mesh::Points& points, int p) const {
+    if (const mesh::Place at = walk(points, p); at.tri >= 0) return at;
     const detail::ExactNode& q = points[p];
     const int hint = locator->near(q.x, q.y);
     if (hint >= 0) {
@@ -293,6 +362,7 @@ NavigationMesh::NavigationMesh(const Scene& scene, const NavigationMeshOptions& 
   }
   m.mesh.finish();
   m.mesh.label_components(m.pinches == Pinches::open);
+  m.build_buckets();
   m.mesh_seconds = seconds_since(t1);
   m.build_seconds = seconds_since(t0);
 }
@@ -347,15 +417,19 @@ ShortestPath NavigationMesh::shortest_path(const ExactPoint2& start, const Exact
   }
   const auto t1 = Clock::now();
   // Different connected parts: no path, without a search (which would sweep the whole part).
-  mesh::Found found;
+  thread_local mesh::Found found;  // its points buffer reused query after query
+  found.reached = false;
+  found.points.clear();
+  found.expanded = found.generated = 0;
   if (mesh::connected(m.mesh, from, to)) {
     std::size_t crossed = 0;
     if (m.line_of_sight && mesh::line_of_sight(m.mesh, points, from, crossed) > 0) {
       found.reached = true;
-      found.points = {points.start(), points.goal()};
+      found.points.push_back(points.start());
+      found.points.push_back(points.goal());
       found.generated = crossed;
     } else {
-      found = mesh::search(m.mesh, points, from, to, m.pinches == Pinches::open);
+      mesh::search(m.mesh, points, from, to, m.pinches == Pinches::open, found);
     }
   }
   result.search_seconds = seconds_since(t1);
@@ -372,6 +446,7 @@ ShortestPath NavigationMesh::shortest_path(const ExactPoint2& start, const Exact
   // start or goal at a corner is listed once.
   thread_local std::vector<const detail::ExactNode*> path;
   path.clear();
+  result.points.reserve(found.points.size() + 1);
   for (int id : found.points) {
     const detail::ExactNode& at = points[id];
     if (!path.empty() && detail::same_point(at, *path.back())) continue;

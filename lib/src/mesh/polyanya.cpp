@@ -82,6 +82,11 @@ void Mesh::finish() {
   corner.assign(static_cast<std::size_t>(n), 0);
   pinch.assign(static_cast<std::size_t>(n), 0);
   halves.assign(static_cast<std::size_t>(n), 0);
+  xy.resize(2 * static_cast<std::size_t>(n));
+  for (int v = 0; v < n; ++v) {
+    xy[2 * static_cast<std::size_t>(v)] = (*nodes)[static_cast<std::size_t>(v)].x;
+    xy[2 * static_cast<std::size_t>(v) + 1] = (*nodes)[static_cast<std::size_t>(v)].y;
+  }
   for (int v = 0; v < n; ++v) halves[static_cast<std::size_t>(v)] = small_halves((*nodes)[static_cast<std::size_t>(v)]);
   all_halves = std::all_of(halves.begin(), halves.end(), [](char h) { return h != 0; });
   for (int v = 0; v < n; ++v) {
@@ -238,6 +243,7 @@ struct Root {
   int point;
   int parent;  // root index, -1 for the start
   double g;
+  double goal_dx, goal_dy;  // the goal minus the point, exact_delta()'s doubles (the heuristic's)
 };
 
 struct Cone {
@@ -264,9 +270,15 @@ struct Pending {
 struct Scratch {
   std::vector<int> goal_tris;
   std::vector<Pending> regions;
-  std::vector<double> best_g, done_g;
-  std::vector<int> best_parent, best_bends, checked_root;
-  std::vector<std::uint32_t> stamp;
+  // Per vertex, valid when its stamp is the current query's (one record: one cache line).
+  struct Corner {
+    std::uint32_t stamp;
+    int best_parent;   // the root the best g came from
+    int best_bends;    // turn_sides() from there
+    int checked_root;  // the last root judged for this corner
+    double best_g, done_g;
+  };
+  std::vector<Corner> corners;
   std::uint32_t current = 0;
   std::vector<Root> roots;
   std::vector<Cone> cones;
@@ -286,17 +298,12 @@ class Search {
       : m_(mesh), pts_(points), open_(open_pinches), s_(s), goal_tris_(s.goal_tris), regions_(s.regions) {
     goal_tris_.clear();
     const std::size_t n = static_cast<std::size_t>(mesh.vertices());
-    if (s_.stamp.size() != n) {
-      s_.stamp.assign(n, 0);
-      s_.best_g.assign(n, kInf);
-      s_.done_g.assign(n, kInf);
-      s_.best_parent.assign(n, -1);
-      s_.best_bends.assign(n, 0);
-      s_.checked_root.assign(n, -1);
+    if (s_.corners.size() != n) {
+      s_.corners.assign(n, Scratch::Corner{0, -1, 0, -1, kInf, kInf});
       s_.current = 0;
     }
     if (++s_.current == 0) {  // the stamps wrapped round: start afresh
-      std::fill(s_.stamp.begin(), s_.stamp.end(), 0);
+      for (Scratch::Corner& c : s_.corners) c.stamp = 0;
       s_.current = 1;
     }
     s_.roots.clear();
@@ -316,14 +323,15 @@ class Search {
     }
   }
 
-  Found run(const Place& start) {
-    Found found;
+  void run(const Place& start, Found& found) {
+    found.reached = false;
+    found.points.clear();
     const int root = add_root(start.kind == Place::Kind::vertex ? start.vertex : pts_.start(), -1, 0.0);
     if (start.kind == Place::Kind::vertex) {
       const int c = start.vertex;
-      touch(c);
-      s_.best_g[static_cast<std::size_t>(c)] = 0.0;
-      s_.done_g[static_cast<std::size_t>(c)] = 0.0;
+      Scratch::Corner& k = touch(c);
+      k.best_g = 0.0;
+      k.done_g = 0.0;
       // From a vertex (a pinch too) the start may leave into every sector.
       for (int i = m_.fan_start[static_cast<std::size_t>(c)]; i < m_.fan_start[static_cast<std::size_t>(c) + 1]; ++i) {
         emit_fan(root, m_.fan[static_cast<std::size_t>(i)]);
@@ -355,22 +363,21 @@ class Search {
         break;
       }
       if (e.kind == 1) {
-        const std::size_t c = static_cast<std::size_t>(e.id);
-        if (e.g > s_.best_g[c] || s_.done_g[c] == e.g) continue;  // a better root, or done
-        s_.done_g[c] = e.g;
+        Scratch::Corner& c = s_.corners[static_cast<std::size_t>(e.id)];
+        if (e.g > c.best_g || c.done_g == e.g) continue;  // a better root, or done
+        c.done_g = e.g;
         ++expanded_;
-        expand_corner(e.id, e.g, s_.best_parent[c], s_.best_bends[c]);
+        expand_corner(e.id, e.g, c.best_parent, c.best_bends);
         continue;
       }
       const Cone cone = s_.cones[static_cast<std::size_t>(e.id)];
       const Root& r = s_.roots[static_cast<std::size_t>(cone.root)];
-      if (r.point < m_.vertices() && s_.best_g[static_cast<std::size_t>(r.point)] < r.g) continue;  // root since improved
+      if (r.point < m_.vertices() && s_.corners[static_cast<std::size_t>(r.point)].best_g < r.g) continue;  // root since improved
       ++expanded_;
       expand(cone);
     }
     found.expanded = expanded_;
     found.generated = generated_;
-    return found;
   }
 
  private:
@@ -383,21 +390,18 @@ class Search {
   bool contains(int c, int x, int y, Dir d) const {
     return d.sign * pts_.orient(c, x, d.p) >= 0 && d.sign * pts_.orient(c, d.p, y) >= 0;
   }
-  double dist(int a, int b) const { return exact_distance(pts_[a], pts_[b]); }
+  double dist(int a, int b) const { return pts_.distance(a, b); }
   bool is_goal_tri(int t) const { return std::find(goal_tris_.begin(), goal_tris_.end(), t) != goal_tris_.end(); }
 
-  void touch(int c) {
-    const std::size_t i = static_cast<std::size_t>(c);
-    if (s_.stamp[i] == s_.current) return;
-    s_.stamp[i] = s_.current;
-    s_.best_g[i] = kInf;
-    s_.done_g[i] = kInf;
-    s_.best_parent[i] = -1;
-    s_.best_bends[i] = 0;
-    s_.checked_root[i] = -1;
+  Scratch::Corner& touch(int c) {
+    Scratch::Corner& k = s_.corners[static_cast<std::size_t>(c)];
+    if (k.stamp != s_.current) k = {s_.current, -1, 0, -1, kInf, kInf};
+    return k;
   }
   int add_root(int point, int parent, double g) {
-    s_.roots.push_back({point, parent, g});
+    double dx, dy;
+    pts_.delta(pts_.goal(), point, dx, dy);
+    s_.roots.push_back({point, parent, g, dx, dy});
     return static_cast<int>(s_.roots.size()) - 1;
   }
   void push(Entry e) {
@@ -412,17 +416,17 @@ class Search {
     if (!m_.corner[static_cast<std::size_t>(c)]) return;
     const Root& r = s_.roots[static_cast<std::size_t>(root)];
     if (r.point == c) return;
-    touch(c);
+    Scratch::Corner& k = touch(c);
     // A cone's side stays at a vertex for several triangles: judge each (root, corner) once.
-    if (s_.checked_root[static_cast<std::size_t>(c)] == root) return;
-    s_.checked_root[static_cast<std::size_t>(c)] = root;
+    if (k.checked_root == root) return;
+    k.checked_root = root;
     const double g = r.g + dist(r.point, c);
-    if (!(g < s_.best_g[static_cast<std::size_t>(c)])) return;
+    if (!(g < k.best_g)) return;
     const int bends = turn_sides(c, r.point);
     if (bends == 0 && !(open_ && m_.pinch[static_cast<std::size_t>(c)])) return;
-    s_.best_g[static_cast<std::size_t>(c)] = g;
-    s_.best_parent[static_cast<std::size_t>(c)] = root;
-    s_.best_bends[static_cast<std::size_t>(c)] = bends;
+    k.best_g = g;
+    k.best_parent = root;
+    k.best_bends = bends;
     push({g + kShrink * dist(c, pts_.goal()), g, 1, c});
   }
 
@@ -466,12 +470,11 @@ class Search {
   double heuristic(const Cone& c) const {
     const Triangle& t = tri(c.tri);
     const int a = t.v[next(c.entry)], b = t.v[prev(c.entry)];  // left and right end of the edge
-    const ExactNode& r = pts_[s_.roots[static_cast<std::size_t>(c.root)].point];
-    double ax, ay, bx, by, tx, ty;
-    exact_delta(pts_[a], r, ax, ay);
-    exact_delta(pts_[b], r, bx, by);
-    exact_delta(pts_[pts_.goal()], r, tx, ty);
-    const double straight = norm(tx, ty);
+    const int r = s_.roots[static_cast<std::size_t>(c.root)].point;
+    const Root& root = s_.roots[static_cast<std::size_t>(c.root)];
+    double ax, ay, bx, by, tx = root.goal_dx, ty = root.goal_dy;
+    pts_.delta(a, r, ax, ay);
+    pts_.delta(b, r, bx, by);
     const double ex = bx - ax, ey = by - ay;
     // The triangle entered lies left of a -> b and the root right of it (a cone enters through
     // the edge from the root's side), so the goal is on the root's side exactly when it is
@@ -486,23 +489,29 @@ class Search {
       ty = 2 * fy - ty;
     }
     double lx, ly, rx, ry;
-    if (!endpoint(r, c.left, a, ax, ay, ex, ey, lx, ly) || !endpoint(r, c.right, b, ax, ay, ex, ey, rx, ry)) return straight;
+    if (!endpoint(r, c.left, a, ax, ay, ax, ay, ex, ey, lx, ly) || !endpoint(r, c.right, b, bx, by, ax, ay, ex, ey, rx, ry)) {
+      return norm(root.goal_dx, root.goal_dy);  // the straight distance
+    }
     const double through = norm(tx, ty);
     const double cl = lx * ty - ly * tx, cr = rx * ty - ry * tx;
-    const double tl = 0x1p-40 * norm(lx, ly) * through, tr = 0x1p-40 * norm(rx, ry) * through;
+    // Within this tolerance of a side the goal counts as inside (the straight distance is the
+    // smaller bound, so either answer is admissible); 1-norms bound the lengths without roots.
+    const double tl = 0x1p-40 * (std::fabs(lx) + std::fabs(ly)) * through, tr = 0x1p-40 * (std::fabs(rx) + std::fabs(ry)) * through;
     if (cl <= tl && cr >= -tr) return through;
     if (cl > 0) return norm(lx, ly) + norm(tx - lx, ty - ly);
     return norm(rx, ry) + norm(tx - rx, ty - ry);
   }
   // Where the ray from the root in direction d meets the edge's line (the edge from (ax, ay)
-  // along (ex, ey), relative to the root), or false when the doubles cannot place it.
-  bool endpoint(const ExactNode& r, Dir d, int end, double ax, double ay, double ex, double ey, double& x, double& y) const {
+  // along (ex, ey), relative to the root), or false when the doubles cannot place it; a ray
+  // through the edge's end `end` (at (end_x, end_y) from the root) meets it there.
+  bool endpoint(int r, Dir d, int end, double end_x, double end_y, double ax, double ay, double ex, double ey, double& x, double& y) const {
     if (d.sign > 0 && d.p == end) {
-      exact_delta(pts_[end], r, x, y);
+      x = end_x;
+      y = end_y;
       return true;
     }
     double dx, dy;
-    exact_delta(pts_[d.p], r, dx, dy);
+    pts_.delta(d.p, r, dx, dy);
     dx *= d.sign;
     dy *= d.sign;
     const double den = dx * ey - dy * ex;
@@ -675,10 +684,10 @@ class Search {
 
 }  // namespace
 
-Found search(const Mesh& mesh, const Points& points, const Place& start, const Place& goal, bool open_pinches) {
+void search(const Mesh& mesh, const Points& points, const Place& start, const Place& goal, bool open_pinches, Found& found) {
   thread_local Scratch scratch;
   Search s(mesh, points, goal, open_pinches, scratch);
-  return s.run(start);
+  s.run(start, found);
 }
 
 }  // namespace cspace::detail::mesh
