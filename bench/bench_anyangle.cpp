@@ -188,9 +188,12 @@ struct Engine {
   std::size_t vertices() const { return mesh ? mesh->vertex_count() : graph->vertex_count(); }
 };
 
-Engine build(const World& w, bool mesh, Pinches pinches) {
+// engine: 0 the visibility graph, 1 the mesh, 2 the mesh without its line-of-sight walk (the
+// interval search on every query).
+Engine build(const World& w, int engine, Pinches pinches) {
   Engine e;
-  if (mesh) e.mesh = std::make_unique<NavigationMesh>(w.scene, NavigationMeshOptions{{}, 0.0, pinches});
+  const bool mesh = engine != 0;
+  if (mesh) e.mesh = std::make_unique<NavigationMesh>(w.scene, NavigationMeshOptions{{}, 0.0, pinches, engine == 1});
   else e.graph = std::make_unique<VisibilityGraph>(w.scene, VisibilityOptions{VisibilityMethod::sweep, {}, 0.0, 1, pinches});
   return e;
 }
@@ -205,7 +208,7 @@ void BM_Prepare(benchmark::State& state) {
   const bool mesh = state.range(1) != 0;
   std::size_t vertices = 0;
   for (auto _ : state) {
-    const Engine e = build(w, mesh, Pinches::closed);
+    const Engine e = build(w, mesh ? 1 : 0, Pinches::closed);
     vertices = e.vertices();
     benchmark::DoNotOptimize(vertices);
   }
@@ -213,12 +216,14 @@ void BM_Prepare(benchmark::State& state) {
   state.SetLabel(std::string(kWorlds[state.range(0)]) + (mesh ? " mesh" : " graph"));
 }
 
-// Arguments: world, engine (1 mesh, 0 graph), pinches (1 closed, 0 open). Each iteration answers
-// every query once; the counters are over every query of every iteration.
+// Arguments: world, engine (0 graph, 1 mesh, 2 mesh searching every query), pinches (1 closed,
+// 0 open). Each iteration answers every query once; the counters are over every query of every
+// iteration.
 void BM_Queries(benchmark::State& state) {
   const World& w = world(static_cast<int>(state.range(0)));
-  const bool mesh = state.range(1) != 0;
-  const Engine e = build(w, mesh, state.range(2) != 0 ? Pinches::closed : Pinches::open);
+  const int engine = static_cast<int>(state.range(1));
+  const bool mesh = engine != 0;
+  const Engine e = build(w, engine, state.range(2) != 0 ? Pinches::closed : Pinches::open);
   std::vector<double> seconds;
   std::size_t found = 0;
   for (auto _ : state) {
@@ -238,7 +243,8 @@ void BM_Queries(benchmark::State& state) {
   state.counters["max_us"] = seconds.empty() ? 0.0 : seconds.back() * 1e6;
   state.counters["found_share"] = seconds.empty() ? 0.0 : static_cast<double>(found) / static_cast<double>(seconds.size());
   state.counters["vertices"] = static_cast<double>(e.vertices());
-  state.SetLabel(std::string(kWorlds[state.range(0)]) + (mesh ? " mesh" : " graph") + (state.range(2) ? " closed" : " open"));
+  state.SetLabel(std::string(kWorlds[state.range(0)]) + (engine == 2 ? " mesh search only" : mesh ? " mesh" : " graph") +
+                 (state.range(2) ? " closed" : " open"));
 }
 
 // The graph is left out on the generated maps: its build there takes minutes (O(n^2 log n)
@@ -246,7 +252,9 @@ void BM_Queries(benchmark::State& state) {
 BENCHMARK(BM_Prepare)->ArgsProduct({{0, 1, 2, 3, 5}, {1}})->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Prepare)->ArgsProduct({{6, 7}, {1}})->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(BM_Prepare)->ArgsProduct({{0, 1, 2, 5}, {0}})->Unit(benchmark::kMillisecond)->Iterations(1);
-BENCHMARK(BM_Queries)->ArgsProduct({{0, 1, 2, 3, 4, 5}, {1}, {0, 1}})->Unit(benchmark::kMillisecond)->Iterations(1);
+// The arena's 160 queries take a fraction of a millisecond: 50 rounds for a steadier median.
+BENCHMARK(BM_Queries)->ArgsProduct({{0}, {1, 2}, {0, 1}})->Unit(benchmark::kMillisecond)->Iterations(50);
+BENCHMARK(BM_Queries)->ArgsProduct({{1, 2, 3, 4, 5}, {1, 2}, {0, 1}})->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(BM_Queries)->ArgsProduct({{0, 1, 2, 5}, {0}, {1}})->Unit(benchmark::kMillisecond)->Iterations(1);
 
 }  // namespace
