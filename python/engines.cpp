@@ -159,8 +159,9 @@ void bind_paths(py::module_& m) {
   def_value(path, "obstacle", &ShortestPath::obstacle, "For a blocked start or goal: the obstacle's index, else None.");
   def_value(path, "length", &ShortestPath::length, "Euclidean length (0 when not found).");
   def_value(path, "points", &ShortestPath::points, "Start, the vertices passed, goal: an N x 2 float array.");
-  def_value(path, "settled", &ShortestPath::settled, "Search nodes expanded.");
-  def_value(path, "query_edges", &ShortestPath::query_edges, "Edges added from start and goal (graph), nodes generated (mesh).");
+  def_value(path, "settled", &ShortestPath::settled, "Search nodes expanded (mesh: 0 when the line-of-sight walk found the path).");
+  def_value(path, "query_edges", &ShortestPath::query_edges,
+            "Edges added from start and goal (graph), nodes generated (mesh; triangles crossed by the line-of-sight walk).");
   def_value(path, "connect_seconds", &ShortestPath::connect_seconds, "Placing start and goal.");
   def_value(path, "search_seconds", &ShortestPath::search_seconds, "The search itself.");
   path.def("__repr__", [](const ShortestPath& p) {

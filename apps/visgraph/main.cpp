@@ -349,8 +349,14 @@ int main(int argc, char** argv) {
         out << "no path: " << path.reason << "\n";
       }
       if (mesh) {
-        out << "search: polyanya; expanded " << path.settled << ", generated " << path.query_edges << "\nquery: placed in "
-            << apps::milliseconds(path.connect_seconds) << ", search " << apps::milliseconds(path.search_seconds) << "\n";
+        // No node expanded: the line-of-sight walk found the path (or the start is the goal).
+        if (path.settled == 0) {
+          out << (path.query_edges > 0 ? "search: line of sight; " + apps::count(path.query_edges, "triangle", "triangles") + " crossed"
+                                       : std::string("search: none (the start is the goal)"));
+        } else {
+          out << "search: polyanya; expanded " << path.settled << ", generated " << path.query_edges;
+        }
+        out << "\nquery: placed in " << apps::milliseconds(path.connect_seconds) << ", search " << apps::milliseconds(path.search_seconds) << "\n";
       } else {
         out << "search: " << search_text << "; settled vertices: dijkstra " << dijkstra.settled << ", astar "
             << astar.settled << "\nquery: " << apps::count(path.query_edges, "edge", "edges") << " added, connect "

@@ -85,6 +85,13 @@ cspace_app_test(visgraph.env1_mesh --exit 0 --stdout "length: 11.683238505927559
   --stdout "search: polyanya" -- ${VISGRAPH} ${DATA}/env1.scene)
 cspace_app_test(visgraph.graph_options_need_the_graph --exit 2 --empty-stdout --stderr "give --engine graph"
   -- ${VISGRAPH} ${DATA}/env1.scene --method naive)
+# Start and goal that see each other: the line-of-sight walk answers, unless turned off.
+cspace_app_test(visgraph.line_of_sight --exit 0 --stdout "length: 8" --stdout "path: (1, 1) (9, 1)"
+  --stdout "search: line of sight" --stdout "3 triangles crossed" -- ${VISGRAPH} ${DATA}/env1.scene --start 1 1 --goal 9 1)
+cspace_app_test(visgraph.no_line_of_sight --exit 0 --stdout "length: 8" --stdout "search: polyanya" --stdout "expanded 3, generated 5"
+  -- ${VISGRAPH} ${DATA}/env1.scene --start 1 1 --goal 9 1 --no-line-of-sight)
+cspace_app_test(visgraph.no_line_of_sight_needs_the_mesh --exit 2 --empty-stdout --stderr "the mesh engine's"
+  -- ${VISGRAPH} ${DATA}/env1.scene --engine graph --no-line-of-sight)
 # Pinches: two squares meeting at a corner; straight through the corner, or round a square.
 cspace_app_test(visgraph.pinches_open --exit 0 --stdout "length: 1.4142135623730951"
   -- ${VISGRAPH} ${DATA}/pinch.scene)

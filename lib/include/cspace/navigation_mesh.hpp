@@ -77,9 +77,10 @@ class CSPACE_EXPORT NavigationMesh {
   /// The shortest path from `start` to `goal` in the closed free region, under the mesh's pinch
   /// model. Statuses as VisibilityGraph::shortest_path(): start_blocked / goal_blocked (naming
   /// the obstacle), start_outside / goal_outside, no_path; points on the boundary are accepted.
-  /// `settled` counts the search nodes expanded, `query_edges` those generated; a path found by
-  /// the line-of-sight walk (NavigationMeshOptions::line_of_sight) has settled 0 and
-  /// query_edges the triangles crossed.
+  /// `settled` counts the search nodes expanded (the start's own expansion included),
+  /// `query_edges` those generated; a path found by the line-of-sight walk
+  /// (NavigationMeshOptions::line_of_sight) has settled 0 and query_edges the triangles crossed,
+  /// a start equal to the goal both 0.
   ShortestPath shortest_path(const ExactPoint2& start, const ExactPoint2& goal) const;
 
   struct Impl;  ///< private

@@ -43,10 +43,10 @@ struct ShortestPath {
   double length = 0.0;                      ///< Euclidean length (0 when not found)
   std::vector<Point2> points;               ///< start, the graph vertices passed, goal
   /// Search nodes expanded: graph vertices settled (visibility graph), or intervals and
-  /// corners expanded (navigation mesh).
+  /// corners expanded (navigation mesh; 0 when its line-of-sight walk found the path).
   std::size_t settled = 0;
   /// Edges added from start and goal (visibility graph), or search nodes generated (navigation
-  /// mesh).
+  /// mesh; the triangles crossed when its line-of-sight walk found the path).
   std::size_t query_edges = 0;
   double connect_seconds = 0.0;             ///< placing start and goal (and joining them to the graph)
   double search_seconds = 0.0;              ///< the graph search itself

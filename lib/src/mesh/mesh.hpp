@@ -133,8 +133,9 @@ bool connected(const Mesh& mesh, const Place& a, const Place& b);
 
 /// Does the segment from the start to the goal of `points` lie in the closed free region, seen
 /// by walking the triangles it crosses? +1 yes (it is the shortest path), 0 no (it crosses a
-/// boundary edge), -1 undecided: the segment meets a mesh vertex or runs along an edge line, or
-/// the start is at a vertex (the search decides those, under either pinch model). Every
+/// boundary edge), -1 undecided: the segment meets a mesh vertex or runs along an edge line
+/// before the goal's triangle, or the start is at a vertex (the search decides those, under
+/// either pinch model). Every
 /// decision is an exact orientation; the walk visits the triangles in the segment's order, so
 /// it costs the triangles crossed. `crossed` counts them.
 int line_of_sight(const Mesh& mesh, const Points& points, const Place& start, std::size_t& crossed);

@@ -192,6 +192,15 @@ int line_of_sight(const Mesh& mesh, const Points& points, const Place& start, st
   // The walk holds a triangle t and the edge it leaves t through, `exit`: the segment's line
   // crosses that edge's interior with the edge's first end (v[exit + 1]) on its right and the
   // second on its left. The goal lies in the closed t unless it is strictly beyond that edge.
+  // Where the line meets a vertex, the goal may still lie in t before it: then the segment is
+  // in t (closed, convex) all the same.
+  auto goal_in = [&](int t) {
+    const Triangle& tr = tri(t);
+    for (int k = 0; k < 3; ++k) {
+      if (points.orient(tr.v[next(k)], tr.v[prev(k)], g) < 0) return false;
+    }
+    return true;
+  };
   int t = start.tri, exit = -1;
   if (start.kind == Place::Kind::face) {
     int o[3];
@@ -199,7 +208,10 @@ int line_of_sight(const Mesh& mesh, const Points& points, const Place& start, st
     for (int k = 0; k < 3; ++k) {
       if (o[next(k)] < 0 && o[prev(k)] > 0) exit = k;
     }
-    if (exit < 0) return -1;  // the line meets a vertex ahead
+    if (exit < 0) {  // the line meets a vertex
+      crossed = 1;
+      return goal_in(t) ? 1 : -1;
+    }
   } else {
     // Inside edge `index` of t: the goal's side of it names the triangle the segment enters,
     // which it enters as through that edge (its first end then lies on the segment's left).
@@ -213,7 +225,10 @@ int line_of_sight(const Mesh& mesh, const Points& points, const Place& start, st
       e = tr.nb_edge[e];
     }
     const int so = points.orient(s, g, tri(t).v[e]);
-    if (so == 0) return -1;
+    if (so == 0) {
+      crossed = 1;
+      return goal_in(t) ? 1 : -1;
+    }
     exit = so > 0 ? next(e) : prev(e);
   }
   for (;;) {
@@ -226,7 +241,10 @@ int line_of_sight(const Mesh& mesh, const Points& points, const Place& start, st
     // Entered through edge e, whose first end is now on the left and second on the right; the
     // third vertex's side picks the edge to leave by.
     const int so = points.orient(s, g, tri(t).v[e]);
-    if (so == 0) return -1;
+    if (so == 0) {
+      ++crossed;
+      return goal_in(t) ? 1 : -1;
+    }
     exit = so > 0 ? next(e) : prev(e);
   }
 }
@@ -326,6 +344,7 @@ class Search {
   void run(const Place& start, Found& found) {
     found.reached = false;
     found.points.clear();
+    expanded_ = 1;  // the start's own expansion, into its first cones
     const int root = add_root(start.kind == Place::Kind::vertex ? start.vertex : pts_.start(), -1, 0.0);
     if (start.kind == Place::Kind::vertex) {
       const int c = start.vertex;
