@@ -561,10 +561,10 @@ void bind_io(py::module_& m) {
         "Parses text in the given format.");
   m.def(
       "read_scene_file",
-      [](const py::object& path, std::optional<SceneFormat> format, const ReadOptions& options) {
+      [](const py::object& path, std::optional<SceneFormat> format, const ReadOptions& checks) {
         const std::string p = path_of(path);
         py::gil_scoped_release unlocked;
-        return read_scene_file(p, format, options);
+        return read_scene_file(p, format, checks);
       },
       "path"_a, "format"_a = py::none(), "options"_a = ReadOptions{},
       "Reads a scene file (a str, bytes or os.PathLike path; GIL released); the format from format or else the extension. ParseError (at 1:1 for a file that "
