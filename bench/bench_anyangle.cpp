@@ -5,7 +5,9 @@
 // maps as polygon maps (the typical family: Dragon Age's arena, den520d and brc202d with their
 // scenarios, cell centre to cell centre), a generated map of more than 30,000 polygon vertices,
 // and the mesh search's worst cases: queries whose goal is sealed off (the search exhausts the
-// start's whole component) and a square spiral (the one path winds through every corridor).
+// start's whole component), a square spiral (the one path winds through every corridor) and
+// pillars behind a wall (the line-of-sight walk crosses the map before the search starts; open
+// space among many small obstacles is also where the interval search generates the most).
 #include <cspace/grid.hpp>
 #include <cspace/navigation_mesh.hpp>
 #include <cspace/scene_io.hpp>
@@ -164,6 +166,27 @@ World bars() {
   return World{"bars", std::move(scene), {}};
 }
 
+// The line-of-sight walk's worst case: it crosses the whole map and then finds the segment
+// blocked, so all of it comes on top of the search. 1-cell pillars every 8 cells (841 of them)
+// on a 256 x 256 map, a wall across the map at x = 240 open only at the top; queries along the
+// channels between pillar rows (the segment meets no pillar and no vertex) from x = 0.5 to a
+// goal behind the wall: the walk crosses some 60 triangles, then meets the wall.
+World pillars() {
+  constexpr int kSide = 256;
+  GridMap grid(kSide, kSide);
+  for (int y = 4; y < 232; y += 8) {
+    for (int x = 4; x < 232; x += 8) grid.set_blocked(x, y, true);
+  }
+  for (int y = 8; y < kSide; ++y) grid.set_blocked(240, y, true);  // rows count down: open at the top
+  World w{"pillars", polygon_map(grid), {}};
+  // Grid row 255 - 8 j (its centres at y = 8 j + 0.5) holds no pillar.
+  for (int j = 1; j < 28; ++j) {
+    const int row = kSide - 1 - 8 * j;
+    w.queries.push_back({centre(grid, 0, row), centre(grid, 248, row)});
+  }
+  return w;
+}
+
 const World& world(int index) {
   static std::map<int, World> worlds;
   auto it = worlds.find(index);
@@ -175,7 +198,8 @@ const World& world(int index) {
             : index == 4 ? generated(true)
             : index == 5 ? spiral()
             : index == 6 ? scattered()
-                         : bars();
+            : index == 7 ? bars()
+                         : pillars();
   return worlds.emplace(index, std::move(w)).first->second;
 }
 
@@ -198,7 +222,7 @@ Engine build(const World& w, int engine, Pinches pinches) {
   return e;
 }
 
-const char* const kWorlds[] = {"arena", "den520d", "brc202d", "generated", "generated-sealed", "spiral", "scattered", "bars"};
+const char* const kWorlds[] = {"arena", "den520d", "brc202d", "generated", "generated-sealed", "spiral", "scattered", "bars", "pillars"};
 
 // Arguments: world, engine (1 mesh, 0 graph). Everything before the first query. (Memory is
 // measured by the app, `visgraph MAP.poly --queries Q`, from the process's peak resident set: a
@@ -254,7 +278,7 @@ BENCHMARK(BM_Prepare)->ArgsProduct({{6, 7}, {1}})->Unit(benchmark::kMillisecond)
 BENCHMARK(BM_Prepare)->ArgsProduct({{0, 1, 2, 5}, {0}})->Unit(benchmark::kMillisecond)->Iterations(1);
 // The arena's 160 queries take a fraction of a millisecond: 50 rounds for a steadier median.
 BENCHMARK(BM_Queries)->ArgsProduct({{0}, {1, 2}, {0, 1}})->Unit(benchmark::kMillisecond)->Iterations(50);
-BENCHMARK(BM_Queries)->ArgsProduct({{1, 2, 3, 4, 5}, {1, 2}, {0, 1}})->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(BM_Queries)->ArgsProduct({{1, 2, 3, 4, 5, 8}, {1, 2}, {0, 1}})->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(BM_Queries)->ArgsProduct({{0, 1, 2, 5}, {0}, {1}})->Unit(benchmark::kMillisecond)->Iterations(1);
 
 }  // namespace
