@@ -273,7 +273,7 @@ void BM_Queries(benchmark::State& state) {
 
 // The graph is left out on the generated maps: its build there takes minutes (O(n^2 log n)
 // with n > 30,000; see docs/performance.md).
-BENCHMARK(BM_Prepare)->ArgsProduct({{0, 1, 2, 3, 5}, {1}})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Prepare)->ArgsProduct({{0, 1, 2, 3, 5, 8}, {1}})->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Prepare)->ArgsProduct({{6, 7}, {1}})->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(BM_Prepare)->ArgsProduct({{0, 1, 2, 5}, {0}})->Unit(benchmark::kMillisecond)->Iterations(1);
 // The arena's 160 queries take a fraction of a millisecond: 50 rounds for a steadier median.
