@@ -47,6 +47,21 @@ def test_a_robot_plans_among_its_cobstacles():
     assert str(blocked.status) == "start_blocked"
 
 
+def test_line_of_sight_walk_and_the_search_alone(env1):
+    # (1, 1) sees (9, 1) along the bottom: the walk answers (no node expanded, triangles crossed);
+    # with line_of_sight off the interval search finds the same segment.
+    walk = cspace.NavigationMesh(env1).shortest_path((1, 1), (9, 1))
+    assert walk.length == 8 and walk.settled == 0 and walk.query_edges > 0
+    for alone in (cspace.NavigationMesh(env1, line_of_sight=False),
+                  cspace.NavigationMesh(env1, cspace.NavigationMeshOptions(line_of_sight=False))):
+        path = alone.shortest_path((1, 1), (9, 1))
+        assert path.length == 8 and path.settled > 0
+    assert not cspace.NavigationMeshOptions(line_of_sight=False).line_of_sight
+    # A path that bends is searched either way.
+    bent = cspace.NavigationMesh(env1).shortest_path((1, 1), (9, 9))
+    assert bent.settled > 0 and bent.length == pytest.approx(ENV1, abs=1e-12)
+
+
 def test_pinches_open_and_closed(data: pathlib.Path):
     scene = cspace.read_scene_file(str(data / "pinch.scene"))  # its comment: sqrt 2 open, 2 + sqrt 2 closed
     a, b = scene.start.position, scene.goal.position
