@@ -209,6 +209,42 @@ TEST(NavigationMesh, TouchingSquaresPassOnlyWhenPinchesAreOpen) {
   }
 }
 
+TEST(NavigationMesh, LineOfSightWalkAnswersOnlyClearSegments) {
+  // One rectangle A = [3, 4] x [3, 7] in [0, 10]^2.
+  Scene s;
+  s.bounds = ExactBox2{point("0", "0"), point("10", "10")};
+  s.obstacles.push_back({"A", {make_rectangle(Decimal(3), Decimal(3), Decimal(1), Decimal(4)), {}}});
+  for (const Pinches p : {Pinches::open, Pinches::closed}) {
+    const NavigationMesh mesh(s, {{}, 0.0, p});
+    // Clear: the walk answers (no node expanded, the triangles crossed counted).
+    const ShortestPath clear = mesh.shortest_path(point("1", "1"), point("9", "1"));
+    EXPECT_EQ(clear.length, 8.0);
+    EXPECT_EQ(clear.settled, 0u);
+    EXPECT_GE(clear.query_edges, 2u);
+    // The goal at a vertex the line meets: still the walk's (the goal lies before it).
+    const ShortestPath to_corner = mesh.shortest_path(point("1", "1"), point("3", "3"));
+    EXPECT_DOUBLE_EQ(to_corner.length, std::sqrt(8.0));
+    EXPECT_EQ(to_corner.settled, 0u);
+    // Blocked by A: the search, round it.
+    const ShortestPath round = mesh.shortest_path(point("1", "5"), point("9", "5"));
+    EXPECT_GT(round.settled, 0u);
+    EXPECT_DOUBLE_EQ(round.length, std::sqrt(8.0) + 1.0 + std::sqrt(29.0));  // by (3, 7) and (4, 7), or below
+    // Grazing A's corner (3, 3) from outside: free, but the line meets a vertex, so the walk
+    // leaves it to the search, which finds the straight segment.
+    const ShortestPath graze = mesh.shortest_path(point("1", "4"), point("5", "2"));
+    EXPECT_GT(graze.settled, 0u);
+    EXPECT_DOUBLE_EQ(graze.length, std::sqrt(20.0));
+    ASSERT_EQ(graze.points.size(), 2u);
+    // From a point on A's boundary edge, into A: blocked at once; away from it: the walk.
+    const ShortestPath into = mesh.shortest_path(point("3", "5"), point("5", "5"));
+    EXPECT_GT(into.settled, 0u);
+    EXPECT_GT(into.length, 2.0);
+    const ShortestPath away = mesh.shortest_path(point("3", "5"), point("1", "5"));
+    EXPECT_EQ(away.settled, 0u);
+    EXPECT_EQ(away.length, 2.0);
+  }
+}
+
 TEST(NavigationMesh, ShippedWorldsGiveTheGraphsLengths) {
   std::mt19937_64 rng(3);
   int worlds = 0;

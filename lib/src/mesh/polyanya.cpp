@@ -218,7 +218,10 @@ int line_of_sight(const Mesh& mesh, const Points& points, const Place& start, st
     int e = start.index;
     const Triangle& tr = tri(t);
     const int side = points.orient(tr.v[next(e)], tr.v[prev(e)], g);
-    if (side == 0) return -1;  // along the edge's line
+    if (side == 0) {  // along the edge's line: seen when the goal is on the edge itself
+      crossed = 1;
+      return goal_in(t) ? 1 : -1;
+    }
     if (side < 0) {
       if (tr.nb[e] < 0) return 0;  // straight into the obstacle behind a boundary edge
       t = tr.nb[e];
