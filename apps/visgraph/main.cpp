@@ -349,10 +349,12 @@ int main(int argc, char** argv) {
         out << "no path: " << path.reason << "\n";
       }
       if (mesh) {
-        // No node expanded: the line-of-sight walk found the path (or the start is the goal).
+        // No node expanded: the line-of-sight walk found the path, or no search was needed (the
+        // start is the goal, or the two lie in different parts of the free region).
         if (path.settled == 0) {
-          out << (path.query_edges > 0 ? "search: line of sight; " + apps::count(path.query_edges, "triangle", "triangles") + " crossed"
-                                       : std::string("search: none (the start is the goal)"));
+          out << (path.query_edges > 0                  ? "search: line of sight; " + apps::count(path.query_edges, "triangle", "triangles") + " crossed"
+                  : path.status == PathStatus::found ? std::string("search: none (the start is the goal)")
+                                                     : std::string("search: none"));
         } else {
           out << "search: polyanya; expanded " << path.settled << ", generated " << path.query_edges;
         }

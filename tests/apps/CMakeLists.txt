@@ -90,6 +90,9 @@ cspace_app_test(visgraph.line_of_sight --exit 0 --stdout "length: 8" --stdout "p
   --stdout "search: line of sight" --stdout "3 triangles crossed" -- ${VISGRAPH} ${DATA}/env1.scene --start 1 1 --goal 9 1)
 cspace_app_test(visgraph.no_line_of_sight --exit 0 --stdout "length: 8" --stdout "search: polyanya" --stdout "expanded 3, generated 5"
   -- ${VISGRAPH} ${DATA}/env1.scene --start 1 1 --goal 9 1 --no-line-of-sight)
+# Start and goal in different parts: no search, and no claim that the start is the goal.
+cspace_app_test(visgraph.different_parts --exit 0 --stdout "no path: " --stdout "search: none"
+  --stdout-lacks "the start is the goal" -- ${VISGRAPH} ${CMAKE_CURRENT_SOURCE_DIR}/../data/mesh/split.scene --start 1 0.5 --goal 1 3.5)
 cspace_app_test(visgraph.no_line_of_sight_needs_the_mesh --exit 2 --empty-stdout --stderr "the mesh engine's"
   -- ${VISGRAPH} ${DATA}/env1.scene --engine graph --no-line-of-sight)
 # Pinches: two squares meeting at a corner; straight through the corner, or round a square.

@@ -1,15 +1,16 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: MIT
 # Runs one app command and checks the contract: exit code, messages, files made or not made.
-# check-app.sh [--exit N] [--stderr TEXT] [--stdout TEXT] [--empty-stdout] [--empty-stderr] [--absent FILE]
+# check-app.sh [--exit N] [--stderr TEXT] [--stdout TEXT] [--stdout-lacks TEXT] [--empty-stdout] [--empty-stderr] [--absent FILE]
 #              [--exists FILE] [--xml FILE] [--cd DIR] -- COMMAND ARGS...
 set -u
-expect_exit=0 stderr_has=() stdout_has=() empty_stdout=0 empty_stderr=0 absent=() exists=() xml=() dir=.
+expect_exit=0 stderr_has=() stdout_has=() stdout_lacks=() empty_stdout=0 empty_stderr=0 absent=() exists=() xml=() dir=.
 while [ $# -gt 0 ]; do
   case $1 in
     --exit) expect_exit=$2; shift 2 ;;
     --stderr) stderr_has+=("$2"); shift 2 ;;
     --stdout) stdout_has+=("$2"); shift 2 ;;
+    --stdout-lacks) stdout_lacks+=("$2"); shift 2 ;;
     --empty-stdout) empty_stdout=1; shift ;;
     --empty-stderr) empty_stderr=1; shift ;;
     --absent) absent+=("$2"); shift 2 ;;
@@ -34,6 +35,7 @@ complain() { echo "FAIL: $*"; fail=1; }
 [ "$status" -eq "$expect_exit" ] || complain "exit status $status, expected $expect_exit"
 for t in "${stderr_has[@]}"; do [[ $stderr_text == *"$t"* ]] || complain "stderr lacks: $t"; done
 for t in "${stdout_has[@]}"; do [[ $stdout_text == *"$t"* ]] || complain "stdout lacks: $t"; done
+for t in "${stdout_lacks[@]}"; do [[ $stdout_text != *"$t"* ]] || complain "stdout has: $t"; done
 [ "$empty_stdout" -eq 0 ] || [ ! -s "$out" ] || complain "stdout is not empty"
 [ "$empty_stderr" -eq 0 ] || [ ! -s "$err" ] || complain "stderr is not empty"
 for f in "${absent[@]}"; do [ ! -e "$f" ] || complain "$f was created"; done

@@ -38,7 +38,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         for (const cspace::NavigationMesh* engine : {&mesh, &search_only}) {
           const cspace::ShortestPath m = engine->shortest_path(points[i], points[i + 1]);
           if (m.status != g.status) std::abort();
-          if (g.status == cspace::PathStatus::found && std::fabs(m.length - g.length) > 1e-9 * std::max(1.0, g.length)) std::abort();
+          if (g.status == cspace::PathStatus::found && std::fabs(m.length - g.length) > 1e-9 * g.length) std::abort();
         }
       }
     }

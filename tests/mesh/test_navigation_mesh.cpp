@@ -31,7 +31,7 @@ using test::point;
 void expect_same(const ShortestPath& mesh, const ShortestPath& graph, const std::string& what) {
   ASSERT_EQ(mesh.status, graph.status) << what << "\nmesh: " << mesh.reason << "\ngraph: " << graph.reason;
   if (graph.status != PathStatus::found) return;
-  EXPECT_NEAR(mesh.length, graph.length, 1e-9 * std::max(1.0, graph.length)) << what;
+  EXPECT_NEAR(mesh.length, graph.length, 1e-9 * graph.length) << what;  // relative: scenes of 1e-200 too
   ASSERT_GE(mesh.points.size(), 2u) << what;
 }
 
@@ -104,7 +104,7 @@ int check_line_of_sight(const ShortestPath& mesh, const ShortestPath& graph, con
   if (a == b) return 0;  // answered before any walk
   EXPECT_EQ(mesh.points.size(), 2u) << what;
   EXPECT_GE(mesh.query_edges, 1u) << what;  // the triangles crossed
-  EXPECT_NEAR(graph.length, std::hypot(b.x.to_double() - a.x.to_double(), b.y.to_double() - a.y.to_double()), 1e-9 * std::max(1.0, graph.length)) << what;
+  EXPECT_NEAR(graph.length, std::hypot(b.x.to_double() - a.x.to_double(), b.y.to_double() - a.y.to_double()), 1e-9 * graph.length) << what;
   return 1;
 }
 
@@ -339,6 +339,9 @@ TEST(NavigationMesh, RegressionsFromTheAdversarialReview) {
       {"offset-rect.scene", "1007", "1006.5", "1000.7", "1002", false},
       {"notch.scene", "0.5100000000000000088817841970012523233890533447265625", "0.40000000000000002220446049250313080847263336181640625",
        "0.4", "0.3", false},
+      {"tiny.scene", "0", "2e-201", "8e-201", "5e-201", false},
+      {"far-and-tiny.scene", "1000000000", "1000000000.000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000002",
+       "1000000000.000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000008", "1000000000.000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000005", false},
   };
   for (const Case& c : cases) {
     const Scene s = read_scene_file(dir + c.scene, std::nullopt, ReadOptions{false, false});

@@ -79,8 +79,9 @@ class CSPACE_EXPORT NavigationMesh {
   /// the obstacle), start_outside / goal_outside, no_path; points on the boundary are accepted.
   /// `settled` counts the search nodes expanded (the start's own expansion included),
   /// `query_edges` those generated; a path found by the line-of-sight walk
-  /// (NavigationMeshOptions::line_of_sight) has settled 0 and query_edges the triangles crossed,
-  /// a start equal to the goal both 0.
+  /// (NavigationMeshOptions::line_of_sight) has settled 0 and query_edges the triangles crossed;
+  /// both are 0 when no search ran (the start is the goal, a point is refused, or start and goal
+  /// lie in different connected parts).
   ShortestPath shortest_path(const ExactPoint2& start, const ExactPoint2& goal) const;
 
   struct Impl;  ///< private

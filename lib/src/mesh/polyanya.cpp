@@ -497,6 +497,26 @@ class Search {
     double ax, ay, bx, by, tx = root.goal_dx, ty = root.goal_dy;
     pts_.delta(a, r, ax, ay);
     pts_.delta(b, r, bx, by);
+    // Below 2^-450 the squares and products here could underflow (an edge's squared length to
+    // 0, and the mirror's division to a NaN, which would break the heap's order): such
+    // differences are scaled by a power of two first, exactly, and the result scaled back.
+    const double big = std::max({std::fabs(ax), std::fabs(ay), std::fabs(bx), std::fabs(by), std::fabs(tx), std::fabs(ty)});
+    int k = 0;
+    if (big < 0x1p-450) {
+      if (!(big > 0)) return 0.0;
+      k = -std::ilogb(big);
+      for (double* v : {&ax, &ay, &bx, &by, &tx, &ty}) *v = std::ldexp(*v, k);
+    }
+    const double h = shaped(c, r, a, b, ax, ay, bx, by, tx, ty, k);
+    const double out = k > 0 ? std::ldexp(h, -k) : h;
+    // A NaN or infinity (an edge too short or too long for its squares even so), or a value
+    // scaled back below the normal doubles (rounded), gives 0: a smaller bound is admissible.
+    if (!(out >= 0 && out < kInf) || (k > 0 && out < 0x1p-1000)) return 0.0;
+    return out;
+  }
+  // The heuristic from the differences to the root (scaled by 2^k).
+  double shaped(const Cone& c, int r, int a, int b, double ax, double ay, double bx, double by, double tx, double ty, int k) const {
+    const double straight = norm(tx, ty);
     const double ex = bx - ax, ey = by - ay;
     // The triangle entered lies left of a -> b and the root right of it (a cone enters through
     // the edge from the root's side), so the goal is on the root's side exactly when it is
@@ -511,8 +531,8 @@ class Search {
       ty = 2 * fy - ty;
     }
     double lx, ly, rx, ry;
-    if (!endpoint(r, c.left, a, ax, ay, ax, ay, ex, ey, lx, ly) || !endpoint(r, c.right, b, bx, by, ax, ay, ex, ey, rx, ry)) {
-      return norm(root.goal_dx, root.goal_dy);  // the straight distance
+    if (!endpoint(r, c.left, a, ax, ay, ax, ay, ex, ey, k, lx, ly) || !endpoint(r, c.right, b, bx, by, ax, ay, ex, ey, k, rx, ry)) {
+      return straight;
     }
     const double through = norm(tx, ty);
     const double cl = lx * ty - ly * tx, cr = rx * ty - ry * tx;
@@ -524,9 +544,10 @@ class Search {
     return norm(rx, ry) + norm(tx - rx, ty - ry);
   }
   // Where the ray from the root in direction d meets the edge's line (the edge from (ax, ay)
-  // along (ex, ey), relative to the root), or false when the doubles cannot place it; a ray
-  // through the edge's end `end` (at (end_x, end_y) from the root) meets it there.
-  bool endpoint(int r, Dir d, int end, double end_x, double end_y, double ax, double ay, double ex, double ey, double& x, double& y) const {
+  // along (ex, ey), relative to the root, all scaled by 2^k), or false when the doubles cannot
+  // place it; a ray through the edge's end `end` (at (end_x, end_y) from the root) meets it there.
+  bool endpoint(int r, Dir d, int end, double end_x, double end_y, double ax, double ay, double ex, double ey, int k, double& x,
+                double& y) const {
     if (d.sign > 0 && d.p == end) {
       x = end_x;
       y = end_y;
@@ -534,6 +555,10 @@ class Search {
     }
     double dx, dy;
     pts_.delta(d.p, r, dx, dy);
+    if (k > 0) {
+      dx = std::ldexp(dx, k);
+      dy = std::ldexp(dy, k);
+    }
     dx *= d.sign;
     dy *= d.sign;
     const double den = dx * ey - dy * ex;
