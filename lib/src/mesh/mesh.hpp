@@ -64,6 +64,8 @@ class Points {
   const ExactNode& operator[](int i) const { return i < n_ ? nodes_[i] : (i == n_ ? start_ : goal_); }
   int start() const { return n_; }
   int goal() const { return n_ + 1; }
+  /// Every point has small_halves() coordinates (so every nonzero difference is at least 1/2).
+  bool all_halves() const { return all_halves_; }
   /// Point i's doubles x, y.
   const double* xy(int i) const { return i < n_ ? xy_ + 2 * static_cast<std::ptrdiff_t>(i) : q_ + 2 * (i - n_); }
   /// Sign of the turn a -> b -> c: +1 left, -1 right, 0 collinear (exact).

@@ -500,8 +500,9 @@ class Search {
     // Below 2^-450 the squares and products here could underflow (an edge's squared length to
     // 0, and the mirror's division to a NaN, which would break the heap's order): such
     // differences are scaled by a power of two first, exactly, and the result scaled back.
-    const double big = std::max({std::fabs(ax), std::fabs(ay), std::fabs(bx), std::fabs(by), std::fabs(tx), std::fabs(ty)});
+    // (Half-integer points differ by 0 or at least 1/2.)
     int k = 0;
+    const double big = pts_.all_halves() ? 1.0 : std::max({std::fabs(ax), std::fabs(ay), std::fabs(bx), std::fabs(by), std::fabs(tx), std::fabs(ty)});
     if (big < 0x1p-450) {
       if (!(big > 0)) return 0.0;
       k = -std::ilogb(big);
@@ -515,8 +516,8 @@ class Search {
     return out;
   }
   // The heuristic from the differences to the root (scaled by 2^k).
-  double shaped(const Cone& c, int r, int a, int b, double ax, double ay, double bx, double by, double tx, double ty, int k) const {
-    const double straight = norm(tx, ty);
+  [[gnu::always_inline]] double shaped(const Cone& c, int r, int a, int b, double ax, double ay, double bx, double by, double tx, double ty, int k) const {
+    const double gx = tx, gy = ty;  // the goal before any mirroring
     const double ex = bx - ax, ey = by - ay;
     // The triangle entered lies left of a -> b and the root right of it (a cone enters through
     // the edge from the root's side), so the goal is on the root's side exactly when it is
@@ -532,7 +533,7 @@ class Search {
     }
     double lx, ly, rx, ry;
     if (!endpoint(r, c.left, a, ax, ay, ax, ay, ex, ey, k, lx, ly) || !endpoint(r, c.right, b, bx, by, ax, ay, ex, ey, k, rx, ry)) {
-      return straight;
+      return norm(gx, gy);  // the straight distance
     }
     const double through = norm(tx, ty);
     const double cl = lx * ty - ly * tx, cr = rx * ty - ry * tx;
