@@ -201,7 +201,9 @@ int line_of_sight(const Mesh& mesh, const Points& points, const Place& start, st
     }
     return true;
   };
-  int t = start.tri, exit = -1;
+  // `entry`: the edge t was entered through (its first end on the segment's left), or -1 in
+  // the start's triangle when `exit` is known already.
+  int t = start.tri, exit = -1, entry = -1;
   if (start.kind == Place::Kind::face) {
     int o[3];
     for (int k = 0; k < 3; ++k) o[k] = points.orient(s, g, tri(t).v[k]);
@@ -215,40 +217,32 @@ int line_of_sight(const Mesh& mesh, const Points& points, const Place& start, st
   } else {
     // Inside edge `index` of t: the goal's side of it names the triangle the segment enters,
     // which it enters as through that edge (its first end then lies on the segment's left).
-    int e = start.index;
+    entry = start.index;
     const Triangle& tr = tri(t);
-    const int side = points.orient(tr.v[next(e)], tr.v[prev(e)], g);
+    const int side = points.orient(tr.v[next(entry)], tr.v[prev(entry)], g);
     if (side == 0) {  // along the edge's line: seen when the goal is on the edge itself
       crossed = 1;
       return goal_in(t) ? 1 : -1;
     }
     if (side < 0) {
-      if (tr.nb[e] < 0) return 0;  // straight into the obstacle behind a boundary edge
-      t = tr.nb[e];
-      e = tr.nb_edge[e];
+      if (tr.nb[entry] < 0) return 0;  // straight into the obstacle behind a boundary edge
+      t = tr.nb[entry];
+      entry = tr.nb_edge[entry];
     }
-    const int so = points.orient(s, g, tri(t).v[e]);
-    if (so == 0) {
-      crossed = 1;
-      return goal_in(t) ? 1 : -1;
-    }
-    exit = so > 0 ? next(e) : prev(e);
   }
   for (;;) {
     ++crossed;
     const Triangle& tr = tri(t);
+    if (entry >= 0) {
+      // The third vertex's side picks the edge to leave by.
+      const int so = points.orient(s, g, tr.v[entry]);
+      if (so == 0) return goal_in(t) ? 1 : -1;
+      exit = so > 0 ? next(entry) : prev(entry);
+    }
     if (points.orient(tr.v[next(exit)], tr.v[prev(exit)], g) >= 0) return 1;  // the goal is in t
     if (tr.nb[exit] < 0) return 0;  // the segment leaves the free region through a boundary edge
-    const int e = tr.nb_edge[exit];
+    entry = tr.nb_edge[exit];
     t = tr.nb[exit];
-    // Entered through edge e, whose first end is now on the left and second on the right; the
-    // third vertex's side picks the edge to leave by.
-    const int so = points.orient(s, g, tri(t).v[e]);
-    if (so == 0) {
-      ++crossed;
-      return goal_in(t) ? 1 : -1;
-    }
-    exit = so > 0 ? next(e) : prev(e);
   }
 }
 
@@ -492,8 +486,8 @@ class Search {
   double heuristic(const Cone& c) const {
     const Triangle& t = tri(c.tri);
     const int a = t.v[next(c.entry)], b = t.v[prev(c.entry)];  // left and right end of the edge
-    const int r = s_.roots[static_cast<std::size_t>(c.root)].point;
     const Root& root = s_.roots[static_cast<std::size_t>(c.root)];
+    const int r = root.point;
     double ax, ay, bx, by, tx = root.goal_dx, ty = root.goal_dy;
     pts_.delta(a, r, ax, ay);
     pts_.delta(b, r, bx, by);
