@@ -170,7 +170,7 @@ World bars() {
 // blocked, so all of it comes on top of the search. 1-cell pillars every 8 cells (841 of them)
 // on a 256 x 256 map, a wall across the map at x = 240 open only at the top; queries along the
 // channels between pillar rows (the segment meets no pillar and no vertex) from x = 0.5 to a
-// goal behind the wall: the walk crosses some 60 triangles, then meets the wall.
+// goal behind the wall: the walk crosses 95-165 triangles, then meets the wall.
 World pillars() {
   constexpr int kSide = 256;
   GridMap grid(kSide, kSide);
