@@ -221,7 +221,7 @@ TEST(NavigationMesh, LineOfSightWalkAnswersOnlyClearSegments) {
     EXPECT_EQ(clear.length, 8.0);
     EXPECT_EQ(clear.settled, 0u);
     EXPECT_GE(clear.query_edges, 2u);
-    // The goal at a vertex the line meets: still the walk's (the goal lies before it).
+    // The goal at A's corner, on the start's own triangle edge: still the walk's.
     const ShortestPath to_corner = mesh.shortest_path(point("1", "1"), point("3", "3"));
     EXPECT_DOUBLE_EQ(to_corner.length, std::sqrt(8.0));
     EXPECT_EQ(to_corner.settled, 0u);
